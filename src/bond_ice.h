@@ -1,0 +1,93 @@
+/* LIGGGHTS-ICE: bond_style ice, the sea-ice bond of the seed paper (Eqs. 4-10).
+   Physics in ice_bond_kernel.h; per-bond history in fix_ice_bond_history.h; doc in
+   docs/styles/bond_ice.md. */
+
+#ifdef BOND_CLASS
+
+BondStyle(ice,BondIce)
+
+#else
+
+#ifndef LMP_BOND_ICE_H
+#define LMP_BOND_ICE_H
+
+#include <vector>
+#include "bond.h"
+#include "ice_bond_kernel.h"
+
+namespace LAMMPS_NS {
+
+// One broken bond, kept for the step in which it broke.
+struct IceBreakEvent {
+  bigint step;
+  double time;
+  int tag_i, tag_j;    // tag_i < tag_j
+  double x[3];         // contact point
+  double n[3];         // bond axis, i to j
+  int mode;            // IceBond::TENSILE or IceBond::SHEAR
+  double sigma, tau;   // Eqs. 9-10 at breakage
+};
+
+class BondIce : public Bond {
+ public:
+  BondIce(class LAMMPS *);
+  ~BondIce();
+  void init_style();
+  void compute(int, int);
+  void settings(int, char **);
+  void coeff(int, char **);
+  double equilibrium_distance(int);
+  void write_restart(FILE *);
+  void read_restart(FILE *);
+  void write_data(FILE *);
+  double single(int, double, int, int, double &);
+  double memory_usage();
+
+  class FixIceBondHistory *history();  // created on first use
+  const std::vector<IceBreakEvent> &events() const { return events_; }
+  bool quasi2d() const { return quasi2d_; }
+  const IceBond::Coeffs &coeffs(int type) const { return coeffs_[type]; }
+  int pairing() const { return pairing_; }
+  double strength_factor(int type, int tag_lo, int tag_hi) const;
+
+ protected:
+  int pairing_;          // IceBond::SEED or IceBond::POTYONDY
+  bool quasi2d_;         // leave out twist (single layer in x-y)
+  bool breakable_;       // evaluate Eqs. 9-10 and break bonds
+  int seed_;             // for per-bond random strengths
+  std::vector<IceBond::Coeffs> coeffs_;
+  std::vector<double> weibull_;   // Weibull modulus per type; 0 = every bond at full strength
+  class FixIceBondHistory *hist_;
+  std::vector<int> slot_;         // bondlist entry -> bond slot on its storing atom
+  std::vector<int> broken_;       // bondlist entries broken this step
+  std::vector<IceBreakEvent> events_;
+
+  void allocate();
+  void map_slots();
+  template <bool Twist, bool Breakable> void compute_bonds();
+  void remove_broken();
+  void ev_tally_xyz(int, int, double, const double *, const double *);
+};
+
+}
+
+#endif
+#endif
+
+/* ERROR/WARNING messages:
+
+E: Illegal bond_style ice command: ...
+
+A keyword or value of bond_style ice is wrong; the message names it and what is allowed.
+
+E: Incorrect args for bond coefficients: bond_coeff N ...
+
+bond_coeff for style ice takes 'kn ks sigma_max tau_max' or 'youngs E D', each with optional
+keywords; the message names the bad one.
+
+E: Bond style ice requires ...
+
+A prerequisite is missing: atom_style hybrid granular molecular, newton_bond on, or
+'communicate single vel yes'.
+
+*/

@@ -1,0 +1,124 @@
+/* LIGGGHTS-ICE: create_ice_bonds (see create_ice_bonds.h).
+
+   create_ice_bonds group-ID btype tol
+   bonds each pair i, j of the group whose gap d - (r_i + r_j) is at most tol * min(r_i, r_j).
+   The bond is stored on the atom with the lower ID; its rest length is taken at the first step
+   (bond_style ice), so a new bond carries no load. */
+
+#include "create_ice_bonds.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include "atom.h"
+#include "bond_ice.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_ice_bond_history.h"
+#include "force.h"
+#include "group.h"
+#include "neigh_list.h"
+#include "neigh_request.h"
+#include "neighbor.h"
+
+using namespace LAMMPS_NS;
+
+void CreateIceBonds::command(int narg, char **arg)
+{
+  if (narg != 3) error->all(FLERR, "Illegal create_ice_bonds command: expected 'create_ice_bonds group-ID btype tol'");
+  const int igroup = group->find(arg[0]);
+  if (igroup < 0) {
+    char str[256];
+    snprintf(str, sizeof(str), "Illegal create_ice_bonds command: group '%s' does not exist", arg[0]);
+    error->all(FLERR, str);
+  }
+  const int groupbit = group->bitmask[igroup];
+  const int btype = force->inumeric(FLERR, arg[1]);
+  const double tol = force->numeric(FLERR, arg[2]);
+  if (domain->box_exist == 0) error->all(FLERR, "Illegal create_ice_bonds command: no simulation box yet");
+  if (!atom->molecular) error->all(FLERR, "Illegal create_ice_bonds command: atom style has no bonds "
+                                   "(use atom_style hybrid granular molecular)");
+  if (btype < 1 || btype > atom->nbondtypes) {
+    char str[256];
+    snprintf(str, sizeof(str), "Illegal create_ice_bonds command: bond type %d is not in 1..%d", btype,
+             atom->nbondtypes);
+    error->all(FLERR, str);
+  }
+  if (tol < 0.0 || tol > 1.0) error->all(FLERR, "Illegal create_ice_bonds command: tol must lie in [0, 1]");
+  BondIce *bond = force->bond ? dynamic_cast<BondIce *>(force->bond) : NULL;
+  if (!bond) error->all(FLERR, "Illegal create_ice_bonds command: define 'bond_style ice' first");
+  if (!force->pair) error->all(FLERR, "Illegal create_ice_bonds command: define a pair style first");
+
+  // an occasional full neighbor list, as delete_atoms overlap builds one
+  const int irequest = neighbor->request((void *) this);
+  neighbor->requests[irequest]->pair = 0;
+  neighbor->requests[irequest]->command = 1;
+  neighbor->requests[irequest]->half = 0;
+  neighbor->requests[irequest]->full = 1;
+  neighbor->requests[irequest]->occasional = 1;
+  lmp->init();
+  FixIceBondHistory *hist = bond->history();
+
+  domain->pbc();
+  domain->reset_box();
+  comm->setup();
+  if (neighbor->style) neighbor->setup_bins();
+  comm->exchange();
+  comm->borders();
+  NeighList *list = neighbor->lists[irequest];
+  neighbor->build_one(irequest);
+
+  double **x = atom->x;
+  double *radius = atom->radius;
+  int *tag = atom->tag, *mask = atom->mask;
+  int *num_bond = atom->num_bond;
+  int **bond_atom = atom->bond_atom, **bond_type = atom->bond_type;
+  const int maxbond = atom->bond_per_atom;
+  double rmax_local = 0.0;
+  bigint nadded = 0;
+
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    if (!(mask[i] & groupbit)) continue;
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!(mask[j] & groupbit) || tag[j] <= tag[i]) continue;   // store on the lower ID
+      const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
+      const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
+      const double rmin = radius[i] < radius[j] ? radius[i] : radius[j];
+      if (d - radius[i] - radius[j] > tol * rmin) continue;
+      bool have = false;   // periodic images of one partner, or bonds from an earlier call
+      for (int m = 0; m < num_bond[i] && !have; m++) have = bond_atom[i][m] == tag[j];
+      if (have) continue;
+      if (num_bond[i] == maxbond) {
+        char str[256];
+        snprintf(str, sizeof(str), "create_ice_bonds: atom %d would get more than %d bonds; raise "
+                 "'extra bond per atom' in the data file header or lower tol", tag[i], maxbond);
+        error->one(FLERR, str);
+      }
+      bond_atom[i][num_bond[i]] = tag[j];
+      bond_type[i][num_bond[i]] = btype;
+      hist->set_slot_zero(i, num_bond[i]);
+      num_bond[i]++;
+      nadded++;
+      if (d > rmax_local) rmax_local = d;
+    }
+  }
+
+  bigint nall;
+  double rmax;
+  MPI_Allreduce(&nadded, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  MPI_Allreduce(&rmax_local, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
+  atom->nbonds += nall;
+  hist->created += nall;
+
+  if (comm->me == 0) {
+    char str[256];
+    snprintf(str, sizeof(str), "create_ice_bonds: %lld bonds created (%lld in all), longest %g\n",
+             (long long) nall, (long long) atom->nbonds, rmax);
+    if (screen) fputs(str, screen);
+    if (logfile) fputs(str, logfile);
+  }
+}

@@ -1,0 +1,38 @@
+/* LIGGGHTS-ICE: create_ice_bonds, bond every close pair of a packing with bond_style ice.
+   Doc: docs/styles/create_ice_bonds.md */
+
+#ifdef COMMAND_CLASS
+
+CommandStyle(create_ice_bonds,CreateIceBonds)
+
+#else
+
+#ifndef LMP_CREATE_ICE_BONDS_H
+#define LMP_CREATE_ICE_BONDS_H
+
+#include "pointers.h"
+
+namespace LAMMPS_NS {
+
+class CreateIceBonds : protected Pointers {
+ public:
+  CreateIceBonds(class LAMMPS *lmp) : Pointers(lmp) {}
+  void command(int, char **);
+};
+
+}
+
+#endif
+#endif
+
+/* ERROR/WARNING messages:
+
+E: Illegal create_ice_bonds command: ...
+
+The message names the argument that is wrong and what is allowed.
+
+E: create_ice_bonds: atom N would get more than M bonds
+
+Raise 'extra bond per atom' in the data file header, or lower the gap tolerance.
+
+*/

@@ -1,0 +1,26 @@
+# LIGGGHTS-ICE tests: GoogleTest unit tests of the physics kernels, and deck tests (Python,
+# Debian's /usr/bin/python3) that run the package's liggghts serial and under mpirun.
+find_package(GTest REQUIRED)
+find_program(ICE_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT ICE_PYTHON)
+  message(FATAL_ERROR "Debian's /usr/bin/python3 not found. Run scripts/setup.")
+endif()
+
+add_executable(test_ice_bond_kernel unit/test_ice_bond_kernel.cpp)
+target_include_directories(test_ice_bond_kernel PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(test_ice_bond_kernel PRIVATE GTest::gtest_main Eigen3::Eigen)
+gtest_discover_tests(test_ice_bond_kernel)
+
+# ice_deck_test(NAME script.py [args...]): a Python deck test run from the repository root.
+function(ice_deck_test name)
+  add_test(NAME ${name} COMMAND ${ICE_PYTHON} ${ARGN} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+  set_tests_properties(${name} PROPERTIES ENVIRONMENT
+    "LIGGGHTS=$<TARGET_FILE:liggghts>;OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1"
+    TIMEOUT 900)
+endfunction()
+
+ice_deck_test(styles_listed tests/test_styles_listed.py)
+foreach(mode tension radii shear bend twist)
+  ice_deck_test(two_particle_${mode} tests/test_two_particle.py ${mode})
+endforeach()
+ice_deck_test(two_particle_tension_mpi2 tests/test_two_particle.py tension --np 2)

@@ -1,0 +1,56 @@
+"""Helpers for the deck tests: run the package's liggghts on a deck and read its thermo table.
+
+Tests run from the repository root (decks include input/common/*) and find the binary in the
+environment variable LIGGGHTS (set by ctest)."""
+import os
+import subprocess
+import sys
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
+
+
+def binary():
+    exe = os.environ.get("LIGGGHTS")
+    if not exe or not os.access(exe, os.X_OK):
+        sys.exit("set LIGGGHTS to the package's liggghts executable (ctest does)")
+    return exe
+
+
+def run(deck, variables=None, np=1, logfile=None, check=True, timeout=600):
+    """Run a deck; returns (returncode, stdout text). Variables become -var NAME VALUE."""
+    cmd = ([] if np == 1 else MPIRUN + ["-np", str(np)]) + ["stdbuf", "-oL", binary(), "-in", deck]
+    cmd += ["-log", logfile or "none"]
+    for k, v in (variables or {}).items():
+        cmd += ["-var", k, str(v)]
+    p = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                       text=True, timeout=timeout)
+    if check and p.returncode != 0:
+        sys.exit("deck %s failed (rc %d):\n%s" % (deck, p.returncode, p.stdout[-4000:]))
+    return p.returncode, p.stdout
+
+
+def thermo(text):
+    """All thermo tables of a run's output, concatenated: a list of dicts keyed by column."""
+    rows, cols = [], None
+    for line in text.splitlines():
+        words = line.split()
+        if words[:1] == ["Step"]:
+            cols = words
+            continue
+        if cols and len(words) == len(cols):
+            try:
+                rows.append(dict(zip(cols, map(float, words))))
+                continue
+            except ValueError:
+                pass
+        if cols and not line.strip().startswith(tuple("0123456789-")):
+            cols = None
+    return rows
+
+
+def check(cond, msg):
+    """Assert with a message; the test exits non-zero on the first failure."""
+    if not cond:
+        sys.exit("FAIL: " + msg)
+    print("ok: " + msg)

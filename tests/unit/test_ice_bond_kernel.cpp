@@ -1,0 +1,145 @@
+// Unit tests of the ice bond kernel (src/ice_bond_kernel.h), free of the engine.
+#include <gtest/gtest.h>
+#include "ice_bond_kernel.h"
+
+using namespace LAMMPS_NS::IceBond;
+
+namespace {
+
+const Coeffs kSeed = {6.0e10, 2.4e10, 6.0e6, 6.0e6};   // seed Eqs. 12-13, E = 6 GPa, D = 0.1 m
+
+Kinematics touching_pair()
+{
+  Kinematics p;
+  p.xi = Vec(0.0, 0.0, 0.0);
+  p.xj = Vec(0.1, 0.0, 0.0);
+  p.vi = p.vj = p.wi = p.wj = Vec::Zero();
+  p.ri = p.rj = 0.05;
+  return p;
+}
+
+History fresh()
+{
+  History h;
+  h.r0 = 0.0;
+  h.fs = h.mb = Vec::Zero();
+  h.mt = 0.0;
+  h.strength = 1.0;
+  return h;
+}
+
+}  // namespace
+
+TEST(IceBondKernel, NewBondCarriesNoLoad)
+{
+  Kinematics p = touching_pair();
+  p.xj = Vec(0.0731, 0.02, -0.01);
+  History h = fresh();
+  Result r;
+  step<true, true>(kSeed, SEED, p, 1e-5, h, r);
+  EXPECT_DOUBLE_EQ(h.r0, p.xj.norm());
+  EXPECT_EQ(r.fi.norm(), 0.0);
+  EXPECT_EQ(r.mode, INTACT);
+}
+
+TEST(IceBondKernel, SectionOfUnequalSpheres)
+{
+  Section s(0.06, 0.04);
+  EXPECT_DOUBLE_EQ(s.R, 0.04);
+  EXPECT_DOUBLE_EQ(s.A, M_PI * 0.04 * 0.04);
+  EXPECT_DOUBLE_EQ(s.J, 2.0 * s.I);
+}
+
+TEST(IceBondKernel, RigidMotionLeavesTheBondUnloaded)
+{
+  // translation plus rotation of the whole pair about its centre with omega = (0.3, -0.2, 0.5)
+  Kinematics p = touching_pair();
+  p.xj = Vec(0.08, 0.05, 0.03);
+  p.ri = 0.045;
+  p.rj = 0.055;
+  const Vec w(0.3, -0.2, 0.5), v0(1.0, 2.0, -1.0);
+  const Vec c = 0.5 * (p.xi + p.xj);
+  p.vi = v0 + w.cross(p.xi - c);
+  p.vj = v0 + w.cross(p.xj - c);
+  p.wi = p.wj = w;
+  History h = fresh();
+  Result r;
+  step<true, true>(kSeed, SEED, p, 1e-5, h, r);
+  EXPECT_NEAR(h.fs.norm(), 0.0, 1e-9);
+  EXPECT_EQ(h.mb.norm(), 0.0);
+  EXPECT_EQ(h.mt, 0.0);
+}
+
+TEST(IceBondKernel, ForcesAndTorquesBalance)
+{
+  // arbitrary loading: total force and total moment about the origin vanish
+  Kinematics p = touching_pair();
+  p.xj = Vec(0.095, 0.012, -0.02);
+  p.vi = Vec(0.1, -0.3, 0.2);
+  p.vj = Vec(-0.2, 0.4, 0.1);
+  p.wi = Vec(1.0, 2.0, -3.0);
+  p.wj = Vec(-2.0, 0.5, 1.5);
+  p.rj = 0.06;
+  History h = fresh();
+  h.r0 = 0.1;
+  Result r;
+  for (int k = 0; k < 5; k++) step<true, false>(kSeed, SEED, p, 1e-5, h, r);
+  const Vec fj = -r.fi;
+  const Vec moment = p.xi.cross(r.fi) + p.xj.cross(fj) + r.ti + r.tj;
+  EXPECT_LT(moment.norm(), 1e-9 * r.fi.norm());
+  EXPECT_GT(r.fi.norm(), 0.0);
+}
+
+TEST(IceBondKernel, HistoryFollowsTheRotatingAxis)
+{
+  Vec fs(0.0, 3.0, 4.0);
+  const Vec n = Vec(1.0, 1.0, 0.0).normalized();
+  rotate_to_axis(fs, n);
+  EXPECT_NEAR(fs.dot(n), 0.0, 1e-12);
+  EXPECT_NEAR(fs.norm(), 5.0, 1e-12);
+}
+
+TEST(IceBondKernel, CompressionIsNotTension)
+{
+  // Eq. 9 keeps the sign of F^n: a bond squeezed past sigma_max / k^n does not break
+  Kinematics p = touching_pair();
+  History h = fresh();
+  h.r0 = 0.1;
+  p.xj = Vec(0.1 - 2.0 * kSeed.sigma_max / kSeed.kn, 0.0, 0.0);
+  Result r;
+  step<true, true>(kSeed, SEED, p, 1e-5, h, r);
+  EXPECT_LT(r.sigma, 0.0);
+  EXPECT_EQ(r.mode, INTACT);
+  p.xj = Vec(0.1 + 2.0 * kSeed.sigma_max / kSeed.kn, 0.0, 0.0);
+  step<true, true>(kSeed, SEED, p, 1e-5, h, r);
+  EXPECT_EQ(r.mode, TENSILE);
+  EXPECT_NEAR(r.sigma, 2.0 * kSeed.sigma_max, 1e-6 * kSeed.sigma_max);
+}
+
+TEST(IceBondKernel, ElasticEnergyOfEachMode)
+{
+  Kinematics p = touching_pair();
+  History h = fresh();
+  h.r0 = 0.1;
+  const Section s(0.05, 0.05);
+  h.fs = Vec(0.0, 100.0, 0.0);
+  h.mb = Vec(0.0, 0.0, 2.0);
+  h.mt = 3.0;
+  p.xj = Vec(0.1 + 1e-6, 0.0, 0.0);
+  Result r;
+  step<true, false>(kSeed, SEED, p, 0.0, h, r);
+  const double fn = kSeed.kn * s.A * 1e-6;
+  const double e = 0.5 * fn * fn / (kSeed.kn * s.A) + 0.5 * 1e4 / (kSeed.ks * s.A) +
+                   0.5 * 4.0 / (kSeed.ks * s.I) + 0.5 * 9.0 / (kSeed.kn * s.J);
+  EXPECT_NEAR(r.energy, e, 1e-10 * e);   // round-off of the axis re-projection
+}
+
+TEST(IceBondKernel, QuasiTwoDLeavesTwistOut)
+{
+  Kinematics p = touching_pair();
+  p.wj = Vec(1.0, 0.0, 0.0);
+  History h = fresh();
+  Result r;
+  step<false, true>(kSeed, SEED, p, 1e-5, h, r);
+  EXPECT_EQ(h.mt, 0.0);
+}
