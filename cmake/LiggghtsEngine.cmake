@@ -66,7 +66,9 @@ endif()
 if(NOT _ice_old_key STREQUAL _ice_key)
   message(STATUS "Staging the engine sources in ${ICE_STAGE_DIR}")
   file(REMOVE_RECURSE "${ICE_STAGE_DIR}")
-  file(GLOB _ice_engine_files LIST_DIRECTORIES false "${_ice_src}/*.cpp" "${_ice_src}/*.h" "${_ice_src}/Make.sh")
+  # sources, the style generator, and the version files it turns into version_liggghts.h
+  file(GLOB _ice_engine_files LIST_DIRECTORIES false "${_ice_src}/*.cpp" "${_ice_src}/*.h" "${_ice_src}/Make.sh"
+    "${_ice_src}/version_liggghts*.txt")
   file(COPY ${_ice_engine_files} DESTINATION "${ICE_STAGE_DIR}")
   find_program(PATCH_EXECUTABLE patch)
   if(NOT PATCH_EXECUTABLE)
