@@ -23,7 +23,8 @@ using namespace IceBond;
 static const char HISTORY_ID[] = "ICE_BOND_HISTORY";
 
 BondIce::BondIce(LAMMPS *lmp) :
-  Bond(lmp), pairing_(SEED), quasi2d_(false), breakable_(true), seed_(12345), hist_(NULL)
+  Bond(lmp), pairing_(SEED), quasi2d_(false), breakable_(true), seed_(12345), hist_(NULL),
+  log_events_(false)
 {
 }
 
@@ -207,7 +208,6 @@ void BondIce::compute(int eflag, int vflag)
   if (eflag || vflag) ev_setup(eflag, vflag);
   else evflag = 0;
   if (neighbor->ago == 0 || (int) slot_.size() != neighbor->nbondlist) map_slots();
-  events_.clear();
   if (quasi2d_) {
     if (breakable_) compute_bonds<false, true>();
     else compute_bonds<false, false>();
@@ -218,57 +218,69 @@ void BondIce::compute(int eflag, int vflag)
   if (breakable_) remove_broken();
 }
 
+// Bond n of the neighbor list: i = the atom with the lower ID (a), j the other (b), their
+// kinematics and the bond's history, so results do not depend on which atom stores the bond.
+void BondIce::pair_state(int n, int &a, int &b, Kinematics &p, History &h)
+{
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
+  double *radius = atom->radius;
+  int *tag = atom->tag;
+  int **bondlist = neighbor->bondlist;
+  a = bondlist[n][0];
+  b = bondlist[n][1];
+  unpack_history(hist_->slot(a, slot_[n]), h);
+  if (tag[a] > tag[b]) std::swap(a, b);
+  p.xi = Vec(x[a][0], x[a][1], x[a][2]);
+  p.xj = Vec(x[b][0], x[b][1], x[b][2]);
+  p.vi = Vec(v[a][0], v[a][1], v[a][2]);
+  p.vj = Vec(v[b][0], v[b][1], v[b][2]);
+  p.wi = Vec(omega[a][0], omega[a][1], omega[a][2]);
+  p.wj = Vec(omega[b][0], omega[b][1], omega[b][2]);
+  p.ri = radius[a];
+  p.rj = radius[b];
+  if (h.strength == 0.0) h.strength = strength_factor(bondlist[n][2], tag[a], tag[b]);
+}
+
 template <bool Twist, bool Breakable>
 void BondIce::compute_bonds()
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double **f = atom->f, **torque = atom->torque;
-  double *radius = atom->radius;
   int *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   // setup() re-evaluates forces at an unchanged state: no increment then, so a run split in
   // two (or continued from a restart) follows the same path as one run
   const double dt = update->setupflag ? 0.0 : update->dt;
-  FixIceBondHistory *hist = hist_;
   broken_.clear();
+  nbroken_mode_[TENSILE] = nbroken_mode_[SHEAR] = 0;
 
+  int a, b;
   Kinematics p;
   History h;
   Result r;
   for (int n = 0; n < nbondlist; n++) {
-    int a = bondlist[n][0], b = bondlist[n][1];
-    const int type = bondlist[n][2];
-    double *raw = hist->slot(a, slot_[n]);
-    if (tag[a] > tag[b]) std::swap(a, b);   // i = lower ID: history independent of the owner
-    p.xi = Vec(x[a][0], x[a][1], x[a][2]);
-    p.xj = Vec(x[b][0], x[b][1], x[b][2]);
-    p.vi = Vec(v[a][0], v[a][1], v[a][2]);
-    p.vj = Vec(v[b][0], v[b][1], v[b][2]);
-    p.wi = Vec(omega[a][0], omega[a][1], omega[a][2]);
-    p.wj = Vec(omega[b][0], omega[b][1], omega[b][2]);
-    p.ri = radius[a];
-    p.rj = radius[b];
-    unpack_history(raw, h);
-    if (h.strength == 0.0) h.strength = strength_factor(type, tag[a], tag[b]);
-    step<Twist, Breakable>(coeffs_[type], pairing_, p, dt, h, r);
+    pair_state(n, a, b, p, h);
+    step<Twist, Breakable>(coeffs_[bondlist[n][2]], pairing_, p, dt, h, r);
 
     if (Breakable && r.mode != INTACT) {
-      IceBreakEvent e;
-      e.step = update->ntimestep;
-      e.time = update->get_cur_time();
-      e.tag_i = tag[a];
-      e.tag_j = tag[b];
-      const Vec c = p.xi + (r.d * p.ri / (p.ri + p.rj)) * r.n;
-      for (int k = 0; k < 3; k++) { e.x[k] = c[k]; e.n[k] = r.n[k]; }
-      e.mode = r.mode;
-      e.sigma = r.sigma;
-      e.tau = r.tau;
-      events_.push_back(e);
       broken_.push_back(n);
+      nbroken_mode_[r.mode]++;
+      if (log_events_) {
+        IceBreakEvent e;
+        e.step = update->ntimestep;
+        e.time = update->get_cur_time();
+        e.tag_i = tag[a];
+        e.tag_j = tag[b];
+        const Vec c = p.xi + (r.d * p.ri / (p.ri + p.rj)) * r.n;
+        for (int k = 0; k < 3; k++) { e.x[k] = c[k]; e.n[k] = r.n[k]; }
+        e.mode = r.mode;
+        e.sigma = r.sigma;
+        e.tau = r.tau;
+        event_log_.push_back(e);
+      }
       continue;   // removed with all its forces and moments in the step it breaks
     }
-    pack_history(h, raw);
+    pack_history(h, hist_->slot(bondlist[n][0], slot_[n]));
     for (int k = 0; k < 3; k++) {
       f[a][k] += r.fi[k];
       f[b][k] -= r.fi[k];
@@ -283,6 +295,33 @@ void BondIce::compute_bonds()
   }
 }
 
+void BondIce::bond_values(int n, IceBondValues &out)
+{
+  if ((int) slot_.size() != neighbor->nbondlist) map_slots();
+  int a, b;
+  Kinematics p;
+  History h;
+  Result r;
+  pair_state(n, a, b, p, h);
+  const int type = neighbor->bondlist[n][2];
+  step<true, false>(coeffs_[type], pairing_, p, 0.0, h, r);   // no increment: the state now
+  const Section sec(p.ri, p.rj);
+  out.tag_i = atom->tag[a];
+  out.tag_j = atom->tag[b];
+  out.type = type;
+  for (int k = 0; k < 3; k++) {
+    out.xi[k] = p.xi[k];
+    out.xj[k] = p.xj[k];
+  }
+  out.length = r.d;
+  out.strain = (r.d - h.r0) / h.r0;
+  out.fn = r.fn;
+  out.fs = h.fs.norm();
+  out.mb = h.mb.norm();
+  out.mt = h.mt;
+  stresses(sec, r.fn, h, out.sigma, out.tau);
+}
+
 // Take this step's broken bonds out of the atoms' bond lists, their history slots and the
 // neighbor bond list, and update the global counters.
 void BondIce::remove_broken()
@@ -293,8 +332,7 @@ void BondIce::remove_broken()
   int **bond_type = atom->bond_type;
   int *tag = atom->tag;
 
-  int local[3] = {(int) broken_.size(), 0, 0};
-  for (size_t k = 0; k < events_.size(); k++) local[events_[k].mode == TENSILE ? 1 : 2]++;
+  int local[3] = {(int) broken_.size(), nbroken_mode_[TENSILE], nbroken_mode_[SHEAR]};
   int global[3];
   MPI_Allreduce(local, global, 3, MPI_INT, MPI_SUM, world);
   if (global[0] == 0) return;

@@ -28,6 +28,15 @@ struct IceBreakEvent {
   double sigma, tau;   // Eqs. 9-10 at breakage
 };
 
+// The state of one bond of the neighbor bond list, for output.
+struct IceBondValues {
+  int tag_i, tag_j, type;
+  double xi[3], xj[3];   // atom positions (j: the image closest to i)
+  double length, strain; // current length, (length - r0)/r0
+  double fn, fs, mb, mt; // F_b^n (compression positive), |F_b^s|, |M_b^s|, M_b^n
+  double sigma, tau;     // Eqs. 9-10
+};
+
 class BondIce : public Bond {
  public:
   BondIce(class LAMMPS *);
@@ -44,7 +53,11 @@ class BondIce : public Bond {
   double memory_usage();
 
   class FixIceBondHistory *history();  // created on first use
-  const std::vector<IceBreakEvent> &events() const { return events_; }
+  // Break events are logged (this rank's, since the log was asked for) only while an output
+  // style has asked for them.
+  void request_event_log() { log_events_ = true; }
+  const std::vector<IceBreakEvent> &event_log() const { return event_log_; }
+  void bond_values(int n, IceBondValues &out);   // entry n of neighbor->bondlist, now
   bool quasi2d() const { return quasi2d_; }
   const IceBond::Coeffs &coeffs(int type) const { return coeffs_[type]; }
   int pairing() const { return pairing_; }
@@ -60,10 +73,13 @@ class BondIce : public Bond {
   class FixIceBondHistory *hist_;
   std::vector<int> slot_;         // bondlist entry -> bond slot on its storing atom
   std::vector<int> broken_;       // bondlist entries broken this step
-  std::vector<IceBreakEvent> events_;
+  int nbroken_mode_[3];           // this rank's breaks this step, by mode
+  bool log_events_;
+  std::vector<IceBreakEvent> event_log_;
 
   void allocate();
   void map_slots();
+  void pair_state(int n, int &a, int &b, IceBond::Kinematics &p, IceBond::History &h);
   template <bool Twist, bool Breakable> void compute_bonds();
   void remove_broken();
   void ev_tally_xyz(int, int, double, const double *, const double *);

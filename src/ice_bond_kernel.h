@@ -107,6 +107,13 @@ inline void rotate_to_axis(Vec &v, const Vec &n)
   if (now2 > 0.0) v *= std::sqrt(mag2 / now2);
 }
 
+// The largest normal and shear stress in the bond's cross-section.
+inline void stresses(const Section &sec, double fn, const History &h, double &sigma, double &tau)
+{
+  sigma = -fn / sec.A + h.mb.norm() * sec.R / sec.I;           // Eq. 9
+  tau = h.fs.norm() / sec.A + std::fabs(h.mt) * sec.R / sec.J;  // Eq. 10
+}
+
 // One step of the ice bond. Twist = false leaves out the twisting moment (quasi-2D: a single
 // layer moving in x-y and rotating about z has no twist). Breakable = false skips Eqs. 9-10.
 template <bool Twist, bool Breakable>
@@ -146,8 +153,7 @@ inline void step(const Coeffs &c, int pairing, const Kinematics &p, double dt, H
   out.mode = INTACT;
   out.sigma = out.tau = 0.0;
   if (Breakable) {
-    out.sigma = -fn / sec.A + h.mb.norm() * sec.R / sec.I;           // Eq. 9
-    out.tau = h.fs.norm() / sec.A + std::fabs(h.mt) * sec.R / sec.J;  // Eq. 10
+    stresses(sec, fn, h, out.sigma, out.tau);
     if (out.sigma > c.sigma_max * h.strength) out.mode = TENSILE;
     else if (out.tau > c.tau_max * h.strength) out.mode = SHEAR;
   }

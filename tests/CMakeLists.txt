@@ -27,3 +27,4 @@ ice_deck_test(two_particle_tension_mpi2 tests/test_two_particle.py tension --np 
 foreach(check energy ranks restart)
   ice_deck_test(elastic_plate_${check} tests/test_elastic_plate.py ${check})
 endforeach()
+ice_deck_test(fracture_plate tests/test_fracture_plate.py)

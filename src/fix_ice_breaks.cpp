@@ -1,0 +1,82 @@
+/* LIGGGHTS-ICE: fix ice/breaks (see fix_ice_breaks.h).
+
+   fix ID group ice/breaks file NAME
+   appends one line per broken bond, in the step it breaks, sorted by step and atom IDs:
+   step time id1 id2 x y z nx ny nz mode sigma tau   (mode 1 tensile, 2 shear). */
+
+#include "fix_ice_breaks.h"
+
+#include <algorithm>
+#include <cstring>
+#include <string>
+#include <vector>
+#include "bond_ice.h"
+#include "comm.h"
+#include "error.h"
+#include "force.h"
+#include "ice_gather.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+bool earlier(const IceBreakEvent &a, const IceBreakEvent &b)
+{
+  if (a.step != b.step) return a.step < b.step;
+  if (a.tag_i != b.tag_i) return a.tag_i < b.tag_i;
+  return a.tag_j < b.tag_j;
+}
+}  // namespace
+
+FixIceBreaks::FixIceBreaks(LAMMPS *lmp, int narg, char **arg) :
+  Fix(lmp, narg, arg), fp(NULL), bond(NULL), cursor(0)
+{
+  if (narg != 5 || strcmp(arg[3], "file") != 0)
+    error->all(FLERR, "Illegal fix ice/breaks command: expected 'fix ID group ice/breaks file NAME'");
+  if (comm->me == 0) {
+    fp = fopen(arg[4], "w");
+    if (!fp) {
+      std::string msg = std::string("Fix ice/breaks: cannot open file '") + arg[4] + "'";
+      error->one(FLERR, msg.c_str());
+    }
+    fprintf(fp, "# bond breaks: step time id1 id2 x y z nx ny nz mode(1 tensile, 2 shear) sigma tau\n");
+  }
+}
+
+FixIceBreaks::~FixIceBreaks()
+{
+  if (fp) fclose(fp);
+}
+
+int FixIceBreaks::setmask()
+{
+  return END_OF_STEP;
+}
+
+void FixIceBreaks::init()
+{
+  bond = force->bond ? dynamic_cast<BondIce *>(force->bond) : NULL;
+  if (!bond) error->all(FLERR, "Fix ice/breaks requires bond_style ice");
+  bond->request_event_log();
+  cursor = bond->event_log().size();
+}
+
+void FixIceBreaks::end_of_step()
+{
+  const std::vector<IceBreakEvent> &log = bond->event_log();
+  const int n = log.size() - cursor;
+  int any = 0;
+  MPI_Allreduce(&n, &any, 1, MPI_INT, MPI_MAX, world);
+  if (!any) return;
+  std::vector<IceBreakEvent> all;
+  ice_gather_to_root(world, n ? &log[cursor] : (const IceBreakEvent *) NULL, n, all);
+  cursor = log.size();
+  if (comm->me != 0) return;
+  std::sort(all.begin(), all.end(), earlier);
+  for (size_t k = 0; k < all.size(); k++) {
+    const IceBreakEvent &e = all[k];
+    fprintf(fp, BIGINT_FORMAT " %.10g %d %d %.10g %.10g %.10g %.8g %.8g %.8g %d %.8g %.8g\n", e.step,
+            e.time, e.tag_i, e.tag_j, e.x[0], e.x[1], e.x[2], e.n[0], e.n[1], e.n[2], e.mode, e.sigma, e.tau);
+  }
+  fflush(fp);
+}

@@ -1,0 +1,47 @@
+/* LIGGGHTS-ICE: fix ice/breaks, a text log of the break events of bond_style ice.
+   Doc: docs/styles/fix_ice_breaks.md */
+
+#ifdef FIX_CLASS
+
+FixStyle(ice/breaks,FixIceBreaks)
+
+#else
+
+#ifndef LMP_FIX_ICE_BREAKS_H
+#define LMP_FIX_ICE_BREAKS_H
+
+#include <cstdio>
+#include "fix.h"
+
+namespace LAMMPS_NS {
+
+class FixIceBreaks : public Fix {
+ public:
+  FixIceBreaks(class LAMMPS *, int, char **);
+  ~FixIceBreaks();
+  int setmask();
+  void init();
+  void end_of_step();
+
+ private:
+  FILE *fp;
+  class BondIce *bond;
+  size_t cursor;   // events of this rank's log already written
+};
+
+}
+
+#endif
+#endif
+
+/* ERROR/WARNING messages:
+
+E: Illegal fix ice/breaks command: ...
+
+The syntax is 'fix ID group ice/breaks file NAME'.
+
+E: Fix ice/breaks requires bond_style ice
+
+Define bond_style ice before the run that uses the fix.
+
+*/
