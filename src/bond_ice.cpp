@@ -164,6 +164,9 @@ void BondIce::init_style()
     error->all(FLERR, "Bond style ice requires newton_bond on: use 'newton off on' with pair gran");
   if (!comm->ghost_velocity)
     error->all(FLERR, "Bond style ice requires ghost velocities: use 'communicate single vel yes'");
+  if (quasi2d_ && update->whichflag && !modify->find_fix_style("ice/2d", 0))   // checked for runs
+    error->all(FLERR, "Bond style ice quasi2d yes leaves out the twisting moment: it needs "
+               "'fix ID all ice/2d' to keep the layer in the x-y plane");
   hist_ = NULL;  // the fix may have been re-created (e.g. by read_restart)
   FixIceBondHistory *h = history();
   // bonds read from a data file count as created

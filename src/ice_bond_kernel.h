@@ -167,6 +167,27 @@ inline void step(const Coeffs &c, int pairing, const Kinematics &p, double dt, H
                0.5 * h.mb.squaredNorm() / (kb * sec.I) + 0.5 * h.mt * h.mt / (kt * sec.J);
 }
 
+// Linear response of the bond (plus, optionally, a touching contact's springs kcn, kcs) to small
+// displacements du and rotations dth of its two particles, about the current state: the
+// stiffness behind the critical time step. Returns the force on i (j gets -fi) and the torques.
+inline void linear_response(const Coeffs &c, int pairing, const Section &sec, const Vec &n,
+                            double ci, double cj, double kcn, double kcs, const Vec &dui,
+                            const Vec &dthi, const Vec &duj, const Vec &dthj, Vec &fi, Vec &ti,
+                            Vec &tj)
+{
+  const double kb = (pairing == SEED) ? c.ks : c.kn;
+  const double kt = (pairing == SEED) ? c.kn : c.ks;
+  const Vec delta = duj - dui - (ci * dthi + cj * dthj).cross(n);   // contact point, j rel. to i
+  const double dn = delta.dot(n);
+  const Vec fj = -(c.kn * sec.A + kcn) * dn * n - (c.ks * sec.A + kcs) * (delta - dn * n);
+  fi = -fj;
+  const Vec dth = dthj - dthi;
+  const double tn = dth.dot(n);
+  const Vec mj = -kb * sec.I * (dth - tn * n) - kt * sec.J * tn * n;
+  ti = ci * n.cross(fi) - mj;
+  tj = cj * n.cross(fi) + mj;
+}
+
 }  // namespace IceBond
 }  // namespace LAMMPS_NS
 

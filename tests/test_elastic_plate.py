@@ -8,7 +8,9 @@ restarts.
            velocities and spins to 1e-6 relative)
   restart  write_restart at mid-run, read_restart, continue: the same state as the
            uninterrupted run, to the same tolerances; so does the run split in two
-usage: test_elastic_plate.py energy|ranks|restart"""
+  quasi2d  bond_style ice quasi2d yes (twist left out) gives the full 3D bond's result for
+           this planar scene, where the twist is zero
+usage: test_elastic_plate.py energy|ranks|restart|quasi2d"""
 import os
 import sys
 import numpy as np
@@ -81,4 +83,10 @@ def restart():
               "the restarted run starts at step 1000 with all 385 bonds")
 
 
-{"energy": energy, "ranks": ranks, "restart": restart}[sys.argv[1] if len(sys.argv) > 1 else "energy"]()
+def quasi2d():
+    full, _ = final_state("full3d")
+    q2d, _ = final_state("quasi2d", quasi2d="yes")
+    same_state(full, q2d, "quasi2d yes vs no on a planar plate")
+
+
+{"energy": energy, "ranks": ranks, "restart": restart, "quasi2d": quasi2d}[sys.argv[1] if len(sys.argv) > 1 else "energy"]()

@@ -143,3 +143,35 @@ TEST(IceBondKernel, QuasiTwoDLeavesTwistOut)
   step<false, true>(kSeed, SEED, p, 1e-5, h, r);
   EXPECT_EQ(h.mt, 0.0);
 }
+
+TEST(IceBondKernel, LinearResponseIsSymmetricAndMatchesTheStep)
+{
+  // the stiffness matrix behind the critical time step is symmetric (a . K b = b . K a), and
+  // for a rotation-free shear increment it equals what step() builds incrementally
+  const Section sec(0.05, 0.06);
+  const Vec n = Vec(0.3, 0.9, -0.2).normalized();
+  const double ci = 0.11 * 0.05 / 0.11, cj = 0.11 - ci;
+  Vec a[4] = {Vec(1, 2, 3), Vec(-1, 0.5, 2), Vec(0.3, -2, 1), Vec(2, 1, -1)};
+  Vec b[4] = {Vec(-2, 1, 0.5), Vec(1, 1, 1), Vec(0, -1, 3), Vec(0.5, 2, -2)};
+  Vec fa, tia, tja, fb, tib, tjb;
+  linear_response(kSeed, SEED, sec, n, ci, cj, 6e8, 2.4e8, a[0], a[1], a[2], a[3], fa, tia, tja);
+  linear_response(kSeed, SEED, sec, n, ci, cj, 6e8, 2.4e8, b[0], b[1], b[2], b[3], fb, tib, tjb);
+  // generalized forces are -K x: (f_i, t_i, f_j, t_j)
+  const double aKb = -(a[0].dot(fb) + a[1].dot(tib) - a[2].dot(fb) + a[3].dot(tjb));
+  const double bKa = -(b[0].dot(fa) + b[1].dot(tia) - b[2].dot(fa) + b[3].dot(tja));
+  EXPECT_NEAR(aKb, bKa, 1e-9 * std::fabs(aKb));
+
+  Kinematics p = touching_pair();
+  p.rj = 0.06;
+  p.xj = p.xi + 0.11 * n;
+  p.vj = Vec(0.2, -0.1, 0.4);
+  p.vj -= p.vj.dot(n) * n;   // pure shear rate
+  History h = fresh();
+  h.r0 = 0.11;
+  Result r;
+  step<true, false>(kSeed, SEED, p, 1e-6, h, r);
+  Vec f, ti, tj;
+  linear_response(kSeed, SEED, sec, n, ci, cj, 0.0, 0.0, Vec::Zero(), Vec::Zero(), 1e-6 * p.vj,
+                  Vec::Zero(), f, ti, tj);
+  EXPECT_NEAR((f - r.fi).norm(), 0.0, 1e-9 * r.fi.norm());
+}

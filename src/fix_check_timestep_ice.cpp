@@ -1,0 +1,267 @@
+/* LIGGGHTS-ICE: fix check/timestep/ice (see fix_check_timestep_ice.h).
+
+   fix ID group check/timestep/ice [fraction f] [action warn|error] [every N]
+                                   [contact Kn Ks] [iterations N]
+   Velocity Verlet is stable while dt < 2 / omega_max, omega_max^2 the largest eigenvalue of
+   M^-1/2 K M^-1/2: K the stiffness of all intact bonds (normal, shear at the contact point,
+   bending, twisting; IceBond::linear_response) plus the contact springs Kn, Ks of bonded pairs
+   that touch, M the masses and moments of inertia (2/5 m r^2). The eigenvalue is found by
+   power iteration over the bond network, on any number of ranks. Reported at setup (and every
+   N steps): dt, dt_crit, dt/dt_crit; global vector [dt_crit, dt/dt_crit]. */
+
+#include "fix_check_timestep_ice.h"
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <string>
+#include "atom.h"
+#include "bond_ice.h"
+#include "comm.h"
+#include "error.h"
+#include "fix_property_global.h"
+#include "force.h"
+#include "memory.h"
+#include "modify.h"
+#include "neighbor.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+using namespace IceBond;
+
+FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
+  Fix(lmp, narg, arg), fraction(1.0), stop(false), every(0), maxiter(200), bond(NULL),
+  kcn(-1.0), kcs(-1.0), dt_crit(0.0), lambda(0.0), nmax(0), s(NULL), u(NULL), y(NULL), comm_src(NULL)
+{
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    const char *key = arg[iarg];
+    if (iarg + 1 >= narg) {
+      std::string msg = std::string("Illegal fix check/timestep/ice command: '") + key + "' needs a value";
+      error->all(FLERR, msg.c_str());
+    }
+    if (strcmp(key, "fraction") == 0) {
+      fraction = force->numeric(FLERR, arg[iarg + 1]);
+      if (fraction <= 0.0 || fraction > 1.0)
+        error->all(FLERR, "Illegal fix check/timestep/ice command: 'fraction' must lie in (0, 1]");
+    } else if (strcmp(key, "action") == 0) {
+      if (strcmp(arg[iarg + 1], "warn") == 0) stop = false;
+      else if (strcmp(arg[iarg + 1], "error") == 0) stop = true;
+      else error->all(FLERR, "Illegal fix check/timestep/ice command: 'action' must be 'warn' or 'error'");
+    } else if (strcmp(key, "every") == 0) {
+      every = force->inumeric(FLERR, arg[iarg + 1]);
+      if (every < 0) error->all(FLERR, "Illegal fix check/timestep/ice command: 'every' must be >= 0");
+    } else if (strcmp(key, "iterations") == 0) {
+      maxiter = force->inumeric(FLERR, arg[iarg + 1]);
+      if (maxiter < 10) error->all(FLERR, "Illegal fix check/timestep/ice command: 'iterations' must be >= 10");
+    } else if (strcmp(key, "contact") == 0) {
+      if (iarg + 2 >= narg) error->all(FLERR, "Illegal fix check/timestep/ice command: 'contact' needs Kn and Ks");
+      kcn = force->numeric(FLERR, arg[iarg + 1]);
+      kcs = force->numeric(FLERR, arg[iarg + 2]);
+      if (kcn < 0.0 || kcs < 0.0)
+        error->all(FLERR, "Illegal fix check/timestep/ice command: contact stiffnesses must be >= 0");
+      iarg++;
+    } else {
+      std::string msg = std::string("Illegal fix check/timestep/ice command: unknown keyword '") + key +
+                        "' (allowed: fraction, action, every, contact, iterations)";
+      error->all(FLERR, msg.c_str());
+    }
+  }
+  vector_flag = 1;
+  size_vector = 2;
+  global_freq = 1;
+  extvector = 0;
+  comm_forward = comm_reverse = 6;
+  if (every) nevery = every;
+}
+
+FixCheckTimestepIce::~FixCheckTimestepIce()
+{
+  memory->destroy(s);
+  memory->destroy(u);
+  memory->destroy(y);
+}
+
+int FixCheckTimestepIce::setmask()
+{
+  return every ? END_OF_STEP : 0;
+}
+
+void FixCheckTimestepIce::init()
+{
+  bond = force->bond ? dynamic_cast<BondIce *>(force->bond) : NULL;
+  if (!bond) error->all(FLERR, "Fix check/timestep/ice requires bond_style ice");
+  if (kcn < 0.0) {
+    // the contact law's stiffness, if the deck uses pair gran hooke/stiffness (one atom type)
+    kcn = kcs = 0.0;
+    Fix *fkn = modify->find_fix_property("kn", "property/global", "peratomtypepair", atom->ntypes,
+                                         atom->ntypes, style, false);
+    Fix *fkt = modify->find_fix_property("kt", "property/global", "peratomtypepair", atom->ntypes,
+                                         atom->ntypes, style, false);
+    if (fkn) kcn = static_cast<FixPropertyGlobal *>(fkn)->compute_array(0, 0);
+    if (fkt) kcs = static_cast<FixPropertyGlobal *>(fkt)->compute_array(0, 0);
+  }
+}
+
+void FixCheckTimestepIce::setup(int)
+{
+  check();
+}
+
+void FixCheckTimestepIce::end_of_step()
+{
+  check();
+}
+
+void FixCheckTimestepIce::check()
+{
+  lambda = estimate();
+  dt_crit = lambda > 0.0 ? 2.0 / std::sqrt(lambda) : 0.0;
+  const double ratio = dt_crit > 0.0 ? update->dt / dt_crit : 0.0;
+  if (comm->me == 0) {
+    char str[512];
+    snprintf(str, sizeof(str), "check/timestep/ice: dt = %g s, critical dt = %g s (bonds%s), "
+             "dt/dt_crit = %.3f%s\n", update->dt, dt_crit, kcn > 0.0 ? " and contacts of touching bonded spheres" : "",
+             ratio, ratio > fraction ? "" : ": stable");
+    if (screen) fputs(str, screen);
+    if (logfile) fputs(str, logfile);
+  }
+  if (ratio > fraction) {
+    char str[512];
+    snprintf(str, sizeof(str), "Fix check/timestep/ice: time step %g s exceeds %g of the critical "
+             "time step %g s; a safe time step is %g s", update->dt, fraction, dt_crit, fraction * dt_crit);
+    if (stop) error->all(FLERR, str);
+    else error->warning(FLERR, str);
+  }
+}
+
+// Largest eigenvalue of M^-1/2 K M^-1/2 by power iteration (Rayleigh quotient).
+double FixCheckTimestepIce::estimate()
+{
+  const int nlocal = atom->nlocal;
+  if (atom->nmax > nmax) {
+    nmax = atom->nmax;
+    memory->grow(s, nmax, 6, "check/timestep/ice:s");
+    memory->grow(u, nmax, 6, "check/timestep/ice:u");
+    memory->grow(y, nmax, 6, "check/timestep/ice:y");
+  }
+  int *tag = atom->tag;
+  // a start vector with a component along every mode: a fixed pseudo-random field of the IDs
+  double norm2 = 0.0, sum = 0.0;
+  for (int i = 0; i < nlocal; i++)
+    for (int k = 0; k < 6; k++) {
+      s[i][k] = std::sin(12.9898 * tag[i] + 78.233 * (k + 1)) + 0.01 * (k + 1);
+      norm2 += s[i][k] * s[i][k];
+    }
+  MPI_Allreduce(&norm2, &sum, 1, MPI_DOUBLE, MPI_SUM, world);
+  double lam = 0.0;
+  for (int it = 0; it < maxiter; it++) {
+    const double inv = 1.0 / std::sqrt(sum);
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 6; k++) s[i][k] *= inv;
+    apply_stiffness();   // y = M^-1/2 K M^-1/2 s
+    double dots[2] = {0.0, 0.0}, tot[2];
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 6; k++) {
+        dots[0] += s[i][k] * y[i][k];
+        dots[1] += y[i][k] * y[i][k];
+      }
+    MPI_Allreduce(dots, tot, 2, MPI_DOUBLE, MPI_SUM, world);
+    const double prev = lam;
+    lam = tot[0];
+    for (int i = 0; i < nlocal; i++)
+      for (int k = 0; k < 6; k++) s[i][k] = y[i][k];
+    sum = tot[1];
+    if (sum == 0.0) return 0.0;   // no bonds
+    if (it > 10 && std::fabs(lam - prev) < 1e-6 * lam) break;
+  }
+  return lam;
+}
+
+void FixCheckTimestepIce::apply_stiffness()
+{
+  const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
+  double **x = atom->x;
+  double *radius = atom->radius, *rmass = atom->rmass;
+  int *tag = atom->tag;
+  // u = M^-1/2 s on local atoms, shared with the ghosts
+  for (int i = 0; i < nlocal; i++) {
+    const double sm = 1.0 / std::sqrt(rmass[i]);
+    const double si = 1.0 / std::sqrt(0.4 * rmass[i] * radius[i] * radius[i]);
+    for (int k = 0; k < 3; k++) {
+      u[i][k] = s[i][k] * sm;
+      u[i][k + 3] = s[i][k + 3] * si;
+    }
+  }
+  comm_src = u;
+  comm->forward_comm_fix(this);
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 6; k++) y[i][k] = 0.0;
+
+  int **bondlist = neighbor->bondlist;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    int a = bondlist[n][0], b = bondlist[n][1];
+    if (tag[a] > tag[b]) std::swap(a, b);
+    const Vec xi(x[a][0], x[a][1], x[a][2]), xj(x[b][0], x[b][1], x[b][2]);
+    const double d = (xj - xi).norm();
+    const Vec nn = (xj - xi) / d;
+    const double ci = d * radius[a] / (radius[a] + radius[b]);
+    const bool touching = d <= radius[a] + radius[b];
+    Vec fi, ti, tj;
+    linear_response(bond->coeffs(bondlist[n][2]), bond->pairing(), Section(radius[a], radius[b]), nn,
+                    ci, d - ci, touching ? kcn : 0.0, touching ? kcs : 0.0,
+                    Vec(u[a][0], u[a][1], u[a][2]), Vec(u[a][3], u[a][4], u[a][5]),
+                    Vec(u[b][0], u[b][1], u[b][2]), Vec(u[b][3], u[b][4], u[b][5]), fi, ti, tj);
+    for (int k = 0; k < 3; k++) {   // K u = - generalized force
+      y[a][k] -= fi[k];
+      y[b][k] += fi[k];
+      y[a][k + 3] -= ti[k];
+      y[b][k + 3] -= tj[k];
+    }
+  }
+  comm_src = y;
+  comm->reverse_comm_fix(this);
+  for (int i = 0; i < nlocal; i++) {
+    const double sm = 1.0 / std::sqrt(rmass[i]);
+    const double si = 1.0 / std::sqrt(0.4 * rmass[i] * radius[i] * radius[i]);
+    for (int k = 0; k < 3; k++) {
+      y[i][k] *= sm;
+      y[i][k + 3] *= si;
+    }
+  }
+}
+
+int FixCheckTimestepIce::pack_comm(int n, int *list, double *buf, int, int *)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < 6; c++) buf[m++] = comm_src[list[k]][c];
+  return m;
+}
+
+void FixCheckTimestepIce::unpack_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < 6; c++) comm_src[i][c] = buf[m++];
+}
+
+int FixCheckTimestepIce::pack_reverse_comm(int n, int first, double *buf)
+{
+  int m = 0;
+  for (int i = first; i < first + n; i++)
+    for (int c = 0; c < 6; c++) buf[m++] = comm_src[i][c];
+  return m;
+}
+
+void FixCheckTimestepIce::unpack_reverse_comm(int n, int *list, double *buf)
+{
+  int m = 0;
+  for (int k = 0; k < n; k++)
+    for (int c = 0; c < 6; c++) comm_src[list[k]][c] += buf[m++];
+}
+
+double FixCheckTimestepIce::compute_vector(int n)
+{
+  return n == 0 ? dt_crit : (dt_crit > 0.0 ? update->dt / dt_crit : 0.0);
+}
