@@ -236,7 +236,7 @@ int FixCheckTimestepIce::pack_comm(int n, int *list, double *buf, int, int *)
   int m = 0;
   for (int k = 0; k < n; k++)
     for (int c = 0; c < 6; c++) buf[m++] = comm_src[list[k]][c];
-  return m;
+  return 6;   // values per atom (this engine's Comm multiplies by the atom count)
 }
 
 void FixCheckTimestepIce::unpack_comm(int n, int first, double *buf)
@@ -251,7 +251,7 @@ int FixCheckTimestepIce::pack_reverse_comm(int n, int first, double *buf)
   int m = 0;
   for (int i = first; i < first + n; i++)
     for (int c = 0; c < 6; c++) buf[m++] = comm_src[i][c];
-  return m;
+  return 6;   // values per atom
 }
 
 void FixCheckTimestepIce::unpack_reverse_comm(int n, int *list, double *buf)

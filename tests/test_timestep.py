@@ -3,7 +3,8 @@
 the predicted critical time step separates stable from unstable runs. At 0.97 dt_crit the total
 energy stays within 2 % over 20,000 steps; at 1.05 dt_crit it grows more than tenfold. With
 'action error' a time step above the limit stops the run with a message naming a safe step.
-The seed's 1.24e-5 s is reported stable for the seed's parameters."""
+The seed's 1.24e-5 s is reported stable for the seed's parameters; 2 ranks give the same
+dt_crit."""
 import re
 import lmp
 
@@ -11,9 +12,9 @@ DECK = "tests/decks/elastic_plate.in"
 PAT = re.compile(r"critical dt = ([0-9.eE+-]+) s.*dt/dt_crit = ([0-9.]+)")
 
 
-def run(**v):
+def run(np=1, **v):
     v.setdefault("out", "out/test_timestep")
-    rc, text = lmp.run(DECK, v, check=False)
+    rc, text = lmp.run(DECK, v, np=np, check=False)
     return rc, text
 
 
@@ -23,6 +24,10 @@ lmp.check(rc == 0 and m is not None, "the check reports a critical time step at 
 dt_crit = float(m.group(1))
 lmp.check(float(m.group(2)) < 1.0 and "stable" in text.split("critical dt")[1].splitlines()[0],
           "seed dt = 1.24e-5 s is %.2f of dt_crit = %.3g s: reported stable" % (float(m.group(2)), dt_crit))
+
+rc, text = run(np=2, steps=10)
+dt2 = float(PAT.search(text).group(1))
+lmp.check(abs(dt2 - dt_crit) < 1e-4 * dt_crit, "the same dt_crit on 2 ranks (%.6g vs %.6g s)" % (dt2, dt_crit))
 
 
 def energy_growth(dt):
