@@ -1,0 +1,77 @@
+#!/usr/bin/env python3
+"""Bad input stops with a message that names the command, the argument and what is allowed.
+Each case edits one line of a small valid deck (two bonded spheres, run 1) and expects the
+engine to stop (non-zero exit) with the given text; the unedited deck must run cleanly."""
+import os
+import tempfile
+import lmp
+
+BASE = """include input/common/seed_ice.in
+atom_style hybrid granular molecular
+atom_modify map array
+boundary f f f
+newton off on
+communicate single vel yes
+units si
+read_data input/common/empty_box.data
+create_atoms 1 single -0.05 0 0
+create_atoms 1 single 0.05 0 0
+set atom * diameter 0.1 density 922.5
+include input/common/contact.in
+bond_style ice
+bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}
+create_ice_bonds all 1 0.01
+compute nb all ice/bonds
+fix nve all nve/sphere
+timestep ${dt}
+run 1
+"""
+
+CASES = [
+    # (line to replace, replacement, expected text)
+    ("bond_style ice", "bond_style ice moments sideways", "'moments' must be 'seed' or 'potyondy'"),
+    ("bond_style ice", "bond_style ice colour blue", "unknown keyword 'colour' (allowed: moments, quasi2d, breakage, seed)"),
+    ("bond_style ice", "bond_style ice quasi2d", "keyword 'quasi2d' needs a value"),
+    ("bond_style ice", "bond_style ice quasi2d yes", "it needs 'fix ID all ice/2d'"),
+    ("bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}", "bond_coeff 1 -6e10 ${ks} ${sigma_max} ${tau_max}",
+     "kn and ks must be > 0"),
+    ("bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}", "bond_coeff 1 ${kn} ${ks} 0 ${tau_max}",
+     "sigma_max and tau_max must be > 0"),
+    ("bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}", "bond_coeff 1 ${kn} ${ks}",
+     "bond_coeff N kn ks sigma_max tau_max"),
+    ("bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}", "bond_coeff 1 youngs 6e9 0.1 poisson 0.7",
+     "poisson must lie in (-1, 0.5)"),
+    ("bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}", "bond_coeff 1 youngs 6e9 0.1 hardness 3",
+     "unexpected 'hardness'"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 2 0.01", "bond type 2 is not in 1..1"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds nobody 1 0.01", "group 'nobody' does not exist"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 2.5", "tol must lie in [0, 1]"),
+    ("newton off on", "newton off off", "Bond style ice requires newton_bond on"),
+    ("communicate single vel yes", "communicate single vel no", "requires ghost atoms store velocity"),   # pair gran checks first
+    ("atom_style hybrid granular molecular", "atom_style granular", "Bond_style command when no bonds allowed"),
+    ("compute nb all ice/bonds", "compute nb all ice/bonds extra", "it takes no arguments"),
+    ("compute nb all ice/bonds", "compute nb all ice/bond/local", "give one or more of"),
+    ("compute nb all ice/bonds", "compute nb all ice/bond/local sigma colour", "unknown value 'colour'"),
+    ("compute nb all ice/bonds", "fix b all ice/breaks", "expected 'fix ID group ice/breaks file NAME'"),
+    ("compute nb all ice/bonds", "fix c all check/timestep/ice fraction 2", "'fraction' must lie in (0, 1]"),
+    ("compute nb all ice/bonds", "fix c all check/timestep/ice action panic", "'action' must be 'warn' or 'error'"),
+    ("compute nb all ice/bonds", "dump d all ice/bond/vtk 10 out/bonds.vtp", "the file name must end in .pvd"),
+    ("compute nb all ice/bonds", "fix p all ice/2d now", "it takes no arguments"),
+]
+
+
+def run(text):
+    deck = os.path.join(tempfile.mkdtemp(), "case.in")
+    with open(deck, "w") as f:
+        f.write(text)
+    return lmp.run(deck, check=False)
+
+
+rc, out = run(BASE)
+lmp.check(rc == 0 and "ERROR" not in out, "the unedited deck runs" + ("" if rc == 0 else ":\n" + out[-1500:]))
+lmp.check(BASE.count("create_ice_bonds all 1 0.01") == 1, "the base deck has each line once")
+for old, new, expect in CASES:
+    assert old in BASE, old
+    rc, out = run(BASE.replace(old, new, 1))
+    lmp.check(rc != 0 and expect in out, "'%s' stops with: %s" % (new, expect)
+              + ("" if expect in out else "\n  got: " + "\n".join(l for l in out.splitlines() if "ERROR" in l)))
