@@ -48,7 +48,7 @@ CASES = [
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 2.5", "tol must lie in [0, 1]"),
     ("newton off on", "newton off off", "Bond style ice requires newton_bond on"),
     ("communicate single vel yes", "communicate single vel no", "requires ghost atoms store velocity"),   # pair gran checks first
-    ("atom_style hybrid granular molecular", "atom_style granular", "Bond_style command when no bonds allowed"),
+    ("atom_style hybrid granular molecular", "atom_style granular", "No bonds allowed with this atom style"),
     ("compute nb all ice/bonds", "compute nb all ice/bonds extra", "it takes no arguments"),
     ("compute nb all ice/bonds", "compute nb all ice/bond/local", "give one or more of"),
     ("compute nb all ice/bonds", "compute nb all ice/bond/local sigma colour", "unknown value 'colour'"),
