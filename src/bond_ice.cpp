@@ -26,6 +26,8 @@ BondIce::BondIce(LAMMPS *lmp) :
   Bond(lmp), pairing_(SEED), quasi2d_(false), breakable_(true), seed_(12345), hist_(NULL),
   log_events_(false)
 {
+  writedata = 0;   // coefficients come from the deck: a data file with 'Bond Coeffs' would need
+                   // bond_style before read_data
 }
 
 BondIce::~BondIce()
@@ -293,7 +295,8 @@ void BondIce::compute_bonds()
     if (evflag) {
       const double del[3] = {-r.d * r.n[0], -r.d * r.n[1], -r.d * r.n[2]};   // x_i - x_j
       const double fi[3] = {r.fi[0], r.fi[1], r.fi[2]};
-      ev_tally_xyz(a, b, r.energy, fi, del);
+      const double e = eflag_either ? IceBond::energy(coeffs_[bondlist[n][2]], pairing_, Section(p.ri, p.rj), r.fn, h) : 0.0;
+      ev_tally_xyz(a, b, e, fi, del);
     }
   }
 }
@@ -435,13 +438,6 @@ void BondIce::read_restart(FILE *fp)
     weibull_[i] = c[5 * i + 4];
     setflag[i] = 1;
   }
-}
-
-void BondIce::write_data(FILE *fp)
-{
-  for (int i = 1; i <= atom->nbondtypes; i++)
-    fprintf(fp, "%d %g %g %g %g weibull %g\n", i, coeffs_[i].kn, coeffs_[i].ks,
-            coeffs_[i].sigma_max, coeffs_[i].tau_max, weibull_[i]);
 }
 
 double BondIce::single(int, double, int, int, double &)

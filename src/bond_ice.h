@@ -48,7 +48,6 @@ class BondIce : public Bond {
   double equilibrium_distance(int);
   void write_restart(FILE *);
   void read_restart(FILE *);
-  void write_data(FILE *);
   double single(int, double, int, int, double &);
   double memory_usage();
 

@@ -68,12 +68,17 @@ inline void pack_history(const History &s, double *h)
 // Cross-section of a bond between spheres of radii ri, rj.
 struct Section {
   double R, A, I, J;
+  double invA, R_over_I, R_over_J;   // for Eqs. 9-10 without divisions
   Section(double ri, double rj)
   {
     R = ri < rj ? ri : rj;
     A = M_PI * R * R;
     I = 0.25 * M_PI * R * R * R * R;
     J = 2.0 * I;
+    const double invR = 1.0 / R;
+    invA = invR * invR * (1.0 / M_PI);
+    R_over_I = 4.0 * invR * invA;   // R / (pi R^4 / 4)
+    R_over_J = 2.0 * invR * invA;
   }
 };
 
@@ -92,7 +97,6 @@ struct Result {
   double fn;       // F_b^n, compression positive (Eq. 4)
   double sigma;    // Eq. 9
   double tau;      // Eq. 10
-  double energy;   // elastic energy stored in the bond
   int mode;        // INTACT, TENSILE or SHEAR
 };
 
@@ -100,9 +104,10 @@ struct Result {
 // moments follow the bond as it rotates.
 inline void rotate_to_axis(Vec &v, const Vec &n)
 {
+  const double vn = v.dot(n);
+  if (vn == 0.0) return;   // already normal (always so for the bending moment in quasi-2D)
   const double mag2 = v.squaredNorm();
-  if (mag2 == 0.0) return;
-  v -= v.dot(n) * n;
+  v -= vn * n;
   const double now2 = v.squaredNorm();
   if (now2 > 0.0) v *= std::sqrt(mag2 / now2);
 }
@@ -110,8 +115,17 @@ inline void rotate_to_axis(Vec &v, const Vec &n)
 // The largest normal and shear stress in the bond's cross-section.
 inline void stresses(const Section &sec, double fn, const History &h, double &sigma, double &tau)
 {
-  sigma = -fn / sec.A + h.mb.norm() * sec.R / sec.I;           // Eq. 9
-  tau = h.fs.norm() / sec.A + std::fabs(h.mt) * sec.R / sec.J;  // Eq. 10
+  sigma = -fn * sec.invA + h.mb.norm() * sec.R_over_I;               // Eq. 9
+  tau = h.fs.norm() * sec.invA + std::fabs(h.mt) * sec.R_over_J;     // Eq. 10
+}
+
+// Elastic energy stored in the bond (normal, shear, bending and twisting springs).
+inline double energy(const Coeffs &c, int pairing, const Section &sec, double fn, const History &h)
+{
+  const double kb = (pairing == SEED) ? c.ks : c.kn;
+  const double kt = (pairing == SEED) ? c.kn : c.ks;
+  return 0.5 * fn * fn / (c.kn * sec.A) + 0.5 * h.fs.squaredNorm() / (c.ks * sec.A) +
+         0.5 * h.mb.squaredNorm() / (kb * sec.I) + 0.5 * h.mt * h.mt / (kt * sec.J);
 }
 
 // One step of the ice bond. Twist = false leaves out the twisting moment (quasi-2D: a single
@@ -122,7 +136,7 @@ inline void step(const Coeffs &c, int pairing, const Kinematics &p, double dt, H
   const Section sec(p.ri, p.rj);
   const Vec del = p.xj - p.xi;
   const double d = del.norm();
-  const Vec n = del / d;
+  const Vec n = del * (1.0 / d);
   if (h.r0 == 0.0) h.r0 = d;  // a new bond carries no load
 
   // normal force (Eq. 4)
@@ -131,7 +145,7 @@ inline void step(const Coeffs &c, int pairing, const Kinematics &p, double dt, H
   // shear force (Eqs. 5-6): relative velocity of the contact point, normal to the axis.
   // The contact point divides the bond in the ratio of the radii, so a rigid rotation of the
   // pair produces no shear.
-  const double ci = d * p.ri / (p.ri + p.rj);
+  const double ci = d * p.ri * (1.0 / (p.ri + p.rj));
   const double cj = d - ci;
   rotate_to_axis(h.fs, n);
   Vec vrel = p.vj - p.vi - (ci * p.wi + cj * p.wj).cross(n);
@@ -163,8 +177,6 @@ inline void step(const Coeffs &c, int pairing, const Kinematics &p, double dt, H
   const Vec mj = h.mb + h.mt * n;
   out.ti = ci * n.cross(out.fi) - mj;
   out.tj = cj * n.cross(out.fi) + mj;
-  out.energy = 0.5 * fn * fn / (c.kn * sec.A) + 0.5 * h.fs.squaredNorm() / (c.ks * sec.A) +
-               0.5 * h.mb.squaredNorm() / (kb * sec.I) + 0.5 * h.mt * h.mt / (kt * sec.J);
 }
 
 // Linear response of the bond (plus, optionally, a touching contact's springs kcn, kcs) to small

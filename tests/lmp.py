@@ -23,8 +23,10 @@ def run(deck, variables=None, np=1, logfile=None, check=True, timeout=600):
     cmd += ["-log", logfile or "none"]
     for k, v in (variables or {}).items():
         cmd += ["-var", k, str(v)]
+    # errors="replace": after an ERROR the engine now and then appends a remark of its own whose
+    # bytes are not valid text
     p = subprocess.run(cmd, cwd=ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                       text=True, timeout=timeout)
+                       text=True, errors="replace", timeout=timeout)
     if check and p.returncode != 0:
         sys.exit("deck %s failed (rc %d):\n%s" % (deck, p.returncode, p.stdout[-4000:]))
     return p.returncode, p.stdout

@@ -4,18 +4,37 @@ strengths, on 1 and 2 ranks:
   - intact + broken = created at every step (intact counted from the atoms' bond lists);
   - bonds do break, in tension mostly;
   - the same bonds break, in the same steps and modes, on 1 and 2 ranks.
-Atom IDs depend on the rank count (create_atoms), so breaks are matched by position."""
+The plate is read from a data file written here (the deck's own lattice, atom IDs in a fixed
+order): create_atoms numbers atoms by rank, and the Weibull strengths follow the IDs."""
+import math
 import os
 import numpy as np
 import lmp
 
 DECK = "input/examples/plate_tension.in"
+OUT = os.path.join(lmp.ROOT, "out", "test_fracture")
+D = 0.1
+
+
+def write_plate(path):
+    """The deck's plate: hexagonal layer of touching 0.1 m spheres, x in [0, 2), y in [0, 1.95]."""
+    h = math.sqrt(3) * D
+    pts = [((i + b) * D, (j + b) * h) for j in range(12) for i in range(20) for b in (0.0, 0.5)
+           if (j + b) * h <= 1.95 + 1e-9]
+    pts.sort(key=lambda p: (round(p[1], 6), p[0]))
+    with open(path, "w") as f:
+        f.write("plate for test_fracture_plate.py\n\n%d atoms\n1 atom types\n0 bonds\n1 bond types\n"
+                "16 extra bond per atom\n\n0 2.0 xlo xhi\n-0.3 2.3 ylo yhi\n-0.1 0.1 zlo zhi\n\n"
+                "Atoms\n\n" % len(pts))
+        for k, (x, y) in enumerate(pts):
+            f.write("%d 1 %.12g %.12g 0 %g 922.5 0\n" % (k + 1, x, y, D))
 
 
 def run(np_):
-    out = os.path.join(lmp.ROOT, "out", "test_fracture", "np%d" % np_)
+    out = os.path.join(OUT, "np%d" % np_)
     os.makedirs(out, exist_ok=True)
-    _, text = lmp.run(DECK, {"out": out, "every": 1, "dump_every": 100000, "weibull": 6}, np=np_)
+    _, text = lmp.run(DECK, {"out": out, "every": 1, "dump_every": 100000, "weibull": 6,
+                             "source": "data", "specimen": os.path.join(OUT, "plate.data")}, np=np_)
     rows = lmp.thermo(text)
     ev = np.loadtxt(os.path.join(out, "breaks.txt"), ndmin=2)
     return rows, ev
@@ -27,7 +46,10 @@ def events_key(ev):
     return k[np.lexsort(k.T[::-1])]
 
 
+os.makedirs(OUT, exist_ok=True)
+write_plate(os.path.join(OUT, "plate.data"))
 rows1, ev1 = run(1)
+lmp.check(rows1[0]["nb[3]"] == 1340, "the data-file plate has the lattice plate's 1340 bonds")
 lmp.check(len(rows1) >= 3000, "thermo at every one of 3000 steps")
 bad = [r["Step"] for r in rows1 if r["nb[1]"] + r["nb[2]"] != r["nb[3]"] or r["nb[7]"] != 0]
 lmp.check(not bad, "intact + broken = created at every step (first failure: %s)" % (bad[:1] or "none"))

@@ -129,9 +129,10 @@ TEST(IceBondKernel, ElasticEnergyOfEachMode)
   Result r;
   step<true, false>(kSeed, SEED, p, 0.0, h, r);
   const double fn = kSeed.kn * s.A * 1e-6;
+  EXPECT_NEAR(r.fn, -fn, 1e-9 * fn);
   const double e = 0.5 * fn * fn / (kSeed.kn * s.A) + 0.5 * 1e4 / (kSeed.ks * s.A) +
                    0.5 * 4.0 / (kSeed.ks * s.I) + 0.5 * 9.0 / (kSeed.kn * s.J);
-  EXPECT_NEAR(r.energy, e, 1e-10 * e);   // round-off of the axis re-projection
+  EXPECT_NEAR(energy(kSeed, SEED, s, r.fn, h), e, 1e-10 * e);   // round-off of the axis re-projection
 }
 
 TEST(IceBondKernel, QuasiTwoDLeavesTwistOut)
