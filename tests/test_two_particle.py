@@ -45,6 +45,11 @@ def tension(np, r1=0.05, r2=0.05, what="tension"):
     k = 40
     lmp.check(close(rows[k]["fx2"], -KN * A * rate * k * DT, 1e-9),
               "%s: F^n on atom 2 at step %d = -k^n A u^n (Eq. 4), A = pi min(R)^2" % (what, k))
+    lmp.check(close(rows[k]["sb[1]"], -rows[k]["d"] * rows[k]["fx2"], 1e-9),
+              "%s: the bond's virial in compute stress/atom, sum s_xx = d F^n" % what)
+    lmp.check(close(rows[k]["bls[1]"], rows[k]["fx2"], 1e-9) and
+              close(rows[k]["bls[2]"], -rows[k]["fx2"] / A, 1e-9),
+              "%s: compute ice/bond/local gives F^n (compression positive) and sigma = -F^n/A" % what)
     expect_break(rows, math.floor(SMAX / (KN * rate * DT)) + 1, "nb[5]", what)
     return rows
 
@@ -59,6 +64,8 @@ def shear(np):
     lmp.check(close(rows[k]["fy2"], -fs, 1e-4), "shear: F^s on atom 2 = -k^s A u^s (Eqs. 5-6)")
     lmp.check(close(rows[k]["tqz2"], 0.05 * fs, 1e-4) and close(rows[k]["tqz1"], 0.05 * fs, 1e-4),
               "shear: the shear force acts at the contact point (torque R F^s on both)")
+    lmp.check(close(rows[k]["sb[2]"], -0.5 * 0.1 * rows[k]["fy2"], 1e-3),
+              "shear: the non-central virial, sum s_xy = -(d/2) F^s_y (symmetrised)")
     expect_break(rows, math.floor(TMAX / (KS * rate * DT)) + 1, "nb[6]", "shear")
 
 
