@@ -2,6 +2,7 @@
 """Bad input stops with a message that names the command, the argument and what is allowed.
 Each case edits one line of a small valid deck (two bonded spheres, run 1) and expects the
 engine to stop (non-zero exit) with the given text; the unedited deck must run cleanly."""
+import math
 import os
 import tempfile
 import lmp
@@ -75,3 +76,15 @@ for old, new, expect in CASES:
     rc, out = run(BASE.replace(old, new, 1))
     lmp.check(rc != 0 and expect in out, "'%s' stops with: %s" % (new, expect)
               + ("" if expect in out else "\n  got: " + "\n".join(l for l in out.splitlines() if "ERROR" in l)))
+
+# bond capacity: one big sphere (the lowest ID, which stores the bonds) touched by 20 small ones,
+# with room for 16 bonds per atom
+ring = "".join("create_atoms 1 single %.9f %.9f 0\n" % (0.275 * math.cos(2 * math.pi * k / 20),
+                                                       0.275 * math.sin(2 * math.pi * k / 20)) for k in range(20))
+crowd = BASE.replace("create_atoms 1 single -0.05 0 0\ncreate_atoms 1 single 0.05 0 0\n"
+                     "set atom * diameter 0.1 density 922.5\n",
+                     "create_atoms 1 single 0 0 0\n" + ring +
+                     "set atom * diameter 0.05 density 922.5\nset atom 1 diameter 0.5\n")
+rc, out = run(crowd)
+lmp.check(rc != 0 and "atom 1 would get more than 16 bonds" in out,
+          "an atom past its bond capacity stops create_ice_bonds, naming the atom")
