@@ -1,0 +1,52 @@
+#!/usr/bin/env python3
+"""fix wave/ice on a small elastic floe (input/wave/wave.in; 5.24 m = one wavelength for
+k2 = 1.2 1/m, 1 m thick, A2 = 1 mm, omega = 10 1/s): at the VTK frames tau = 0, 0.5 and 1 every
+particle's vertical displacement from the packing equals the imposed A2 cos(k2 x - omega t)
+within 1 % of A2 (after the preparation to A2 cos(k2 x)), and no bond breaks; the run on
+2 ranks gives the same displacements."""
+import math
+import os
+import subprocess
+import numpy as np
+import vtk
+from vtk.util.numpy_support import vtk_to_numpy
+import lmp
+
+A2, K2, OMEGA, DT = 0.001, 1.2, 10.0, 1.24e-5
+OUT = os.path.join(lmp.ROOT, "out", "test_wave_field")
+os.makedirs(OUT, exist_ok=True)
+spec = os.path.join(OUT, "floe.data")
+subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "make-packing"), "--width",
+                repr(2 * math.pi / K2), "--height", "1.0", "--seed", "4", "-o", spec], check=True,
+               stdout=subprocess.PIPE)
+atoms = np.array([[float(w) for w in l.split()] for l in open(spec).read().split("Atoms")[1].splitlines() if l.strip()])
+y0 = dict(zip(atoms[:, 0].astype(int), atoms[:, 3]))
+
+
+def frames(np_):
+    out = os.path.join(OUT, "np%d" % np_)
+    _, text = lmp.run("input/wave/wave.in", {"specimen": spec, "k2": K2, "omega": OMEGA, "A2": A2,
+                                             "ramp": 0.05, "tau_end": 1.0, "out": out}, np=np_)
+    steps = sorted(int(f[10:-4]) for f in os.listdir(out) if f.startswith("particles_") and f[10].isdigit())
+    res = []
+    for step in steps:
+        r = vtk.vtkXMLPolyDataReader()
+        r.SetFileName(os.path.join(out, "particles_%d.vtp" % step))
+        r.Update()
+        p = vtk_to_numpy(r.GetOutput().GetPoints().GetData())
+        ids = vtk_to_numpy(r.GetOutput().GetPointData().GetArray("id")).astype(int)
+        res.append((step, ids, p))
+    return res, lmp.thermo(text)
+
+
+f1, rows = frames(1)
+nramp = f1[0][0]
+lmp.check(len(f1) == 3 and rows[-1]["nb[2]"] == 0, "three frames (tau = 0, 0.5, 1), elastic: no bond broke")
+for step, ids, p in f1:
+    t = (step - nramp) * DT
+    uy = p[:, 1] - np.array([y0[i] for i in ids])
+    err = np.abs(uy - A2 * np.cos(K2 * p[:, 0] - OMEGA * t)).max() / A2
+    lmp.check(err < 0.01, "tau = %.2f: y displacement = A2 cos(k2 x - omega t) within %.2e A2" % (2 * t * OMEGA / (2 * math.pi), err))
+f2, _ = frames(2)
+same = all(np.allclose(a[2][np.argsort(a[1])], b[2][np.argsort(b[1])], atol=1e-9) for a, b in zip(f1, f2))
+lmp.check(len(f2) == len(f1) and same, "the same displacements on 2 ranks")
