@@ -58,6 +58,10 @@ CASES = [
     ("compute nb all ice/bonds", "fix c all check/timestep/ice action panic", "'action' must be 'warn' or 'error'"),
     ("compute nb all ice/bonds", "dump d all ice/bond/vtk 10 out/bonds.vtp", "the file name must end in .pvd"),
     ("compute nb all ice/bonds", "fix p all ice/2d now", "it takes no arguments"),
+    ("compute nb all ice/bonds", "fix w all wave/ice 1.0 0.06", "expected 'fix ID group wave/ice A2 k2 omega"),
+    ("compute nb all ice/bonds", "fix w all wave/ice 1.0 -0.06 1.0", "k2 and omega must be > 0"),
+    ("compute nb all ice/bonds", "fix w all wave/ice 1.0 0.06 1.0 ramp -1", "'ramp' must be >= 0"),
+    ("compute nb all ice/bonds", "fix w all wave/ice 1.0 0.06 1.0 tide 2", "unknown keyword 'tide' (allowed: ramp, phase)"),
 ]
 
 

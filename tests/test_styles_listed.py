@@ -24,8 +24,9 @@ def section(title):
 
 
 EXPECTED = {
-    "Compute styles:": {"ice/bonds"},
-    "Fix styles": {"ice/bond/history"},
+    "Compute styles:": {"ice/bonds", "ice/bond/local"},
+    "Fix styles": {"ice/bond/history", "ice/breaks", "ice/2d", "check/timestep/ice", "wave/ice"},
+    "Dump styles:": {"ice/bond/vtk"},
     "Command styles": {"create_ice_bonds"},
 }
 for title, names in EXPECTED.items():
