@@ -56,9 +56,16 @@ lmp.check(not bad, "intact + broken = created at every step (first failure: %s)"
 nbroken = rows1[-1]["nb[2]"]
 lmp.check(nbroken > 20 and len(ev1) == nbroken, "%d bonds broke, each logged once as an event" % nbroken)
 lmp.check((ev1[:, 10] == 1).sum() > (ev1[:, 10] == 2).sum(), "tensile breaks dominate in tension")
+lmp.check(rows1[0]["frag[1]"] == 1 and rows1[0]["frag[2]"] == 460,
+          "compute ice/fragments: the bonded plate is one fragment of 460 atoms")
+last = rows1[-1]
+lmp.check(last["frag[1]"] >= 2 and last["frag[2]"] < 460, "after the crack: %d fragments, the largest %d atoms"
+          % (last["frag[1]"], last["frag[2]"]))
 
 rows2, ev2 = run(2)
 lmp.check([r["nb[2]"] for r in rows1] == [r["nb[2]"] for r in rows2],
           "broken-bond count agrees step by step on 1 and 2 ranks")
+lmp.check([(r["frag[1]"], r["frag[2]"]) for r in rows1] == [(r["frag[1]"], r["frag[2]"]) for r in rows2],
+          "fragment count and largest fragment agree step by step on 1 and 2 ranks")
 lmp.check(ev1.shape == ev2.shape and np.array_equal(events_key(ev1), events_key(ev2)),
           "the same bonds break in the same steps and modes on 1 and 2 ranks")

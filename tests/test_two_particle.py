@@ -31,6 +31,8 @@ def expect_break(rows, n_pred, col, what):
               % (what, "tensile" if col == "nb[5]" else "shear"))
     lmp.check(all(rows[k]["fx2"] == 0 and rows[k]["tqz2"] == 0 and rows[k]["tqx2"] == 0
                   for k in range(n, len(rows))), "%s: no bond force or moment from the break on" % what)
+    lmp.check(rows[n - 1]["frag[1]"] == 1 and rows[n]["frag[1]"] == 2,
+              "%s: compute ice/fragments counts 1 fragment before the break, 2 after" % what)
 
 
 def close(a, b, rtol):
