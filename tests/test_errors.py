@@ -51,6 +51,7 @@ CASES = [
     ("communicate single vel yes", "communicate single vel no", "requires ghost atoms store velocity"),   # pair gran checks first
     ("atom_style hybrid granular molecular", "atom_style granular", "No bonds allowed with this atom style"),
     ("compute nb all ice/bonds", "compute nb all ice/bonds extra", "it takes no arguments"),
+    ("compute nb all ice/bonds", "compute f all ice/fragments big", "it takes no arguments"),
     ("compute nb all ice/bonds", "compute nb all ice/bond/local", "give one or more of"),
     ("compute nb all ice/bonds", "compute nb all ice/bond/local sigma colour", "unknown value 'colour'"),
     ("compute nb all ice/bonds", "fix b all ice/breaks", "expected 'fix ID group ice/breaks file NAME'"),
