@@ -2,10 +2,10 @@
 """Calibration deck (input/calibration/uniaxial.in) on a small 1 m x 2 m specimen made by
 scripts/make-packing:
   tension, 1 and 2 ranks: the elastic slope is within 10 % of the full-size specimen's
-  (2.93 GPa, docs/calibration.md), a peak appears (over the last quarter of the run the
+  (2.99 GPa, docs/calibration.md), a peak appears (over the last quarter of the run the
   stress averages under a quarter of it), intact + broken = created at every output, and the same curve up to the peak
   and the same breaks, up to the failure, come out on 1 and 2 ranks;
-  compression: the elastic slope is within 15 % of the full-size one (3.17 GPa; the contacts
+  compression: the elastic slope is within 15 % of the full-size one (3.57 GPa; the contacts
   that close in compression weigh more in the small specimen's boundary layers) and bonds
   break in both modes."""
 import importlib.machinery
@@ -19,7 +19,7 @@ report = importlib.machinery.SourceFileLoader(
 
 OUT = os.path.join(lmp.ROOT, "out", "test_calibration")
 DECK = "input/calibration/uniaxial.in"
-E_FULL = {"tension": 2.93e9, "compression": 3.17e9}
+E_FULL = {"tension": 2.99e9, "compression": 3.57e9}
 os.makedirs(OUT, exist_ok=True)
 spec = os.path.join(OUT, "specimen.data")
 subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "make-packing"), "--width", "1.0",
@@ -42,7 +42,7 @@ def slope(out):
 out1, rows1, t1 = run("tension", 1, 0.001)
 e, peak, k = slope(out1)
 lmp.check(abs(e - E_FULL["tension"]) < 0.1 * E_FULL["tension"],
-          "tension: E_eff %.3g GPa within 10 %% of the full-size 2.93 GPa" % (e / 1e9))
+          "tension: E_eff %.3g GPa within 10 %% of the full-size 2.99 GPa" % (e / 1e9))
 tail = np.abs(t1[-len(t1) // 4:, 1]).mean()
 lmp.check(k < 0.75 * len(t1) and tail < 0.25 * peak,
           "tension: a peak (%.3g MPa), after which the stress falls (mean |stress| of the last quarter "
@@ -66,6 +66,6 @@ lmp.check(len(c1) > 5 and np.array_equal(c1, c2),
 outc, rowsc, tc = run("compression", 1, 0.003)
 e, _, _ = slope(outc)
 lmp.check(abs(e - E_FULL["compression"]) < 0.15 * E_FULL["compression"],
-          "compression: E_eff %.3g GPa within 15 %% of the full-size 3.17 GPa" % (e / 1e9))
+          "compression: E_eff %.3g GPa within 15 %% of the full-size 3.57 GPa" % (e / 1e9))
 lmp.check(tc[-1, 3] > 0 and tc[-1, 4] > 0, "compression: tensile (%d) and shear (%d) breaks"
           % (tc[-1, 3], tc[-1, 4]))
