@@ -277,7 +277,12 @@ void BondIce::compute_bonds()
         e.tag_i = tag[a];
         e.tag_j = tag[b];
         const Vec c = p.xi + (r.d * p.ri / (p.ri + p.rj)) * r.n;
-        for (int k = 0; k < 3; k++) { e.x[k] = c[k]; e.n[k] = r.n[k]; }
+        for (int k = 0; k < 3; k++) {
+          e.x[k] = c[k];
+          e.n[k] = r.n[k];
+          e.xi[k] = p.xi[k];
+          e.xj[k] = p.xj[k];
+        }
         e.mode = r.mode;
         e.sigma = r.sigma;
         e.tau = r.tau;

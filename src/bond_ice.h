@@ -24,6 +24,7 @@ struct IceBreakEvent {
   int tag_i, tag_j;    // tag_i < tag_j
   double x[3];         // contact point
   double n[3];         // bond axis, i to j
+  double xi[3], xj[3]; // atom positions (j: the image closest to i)
   int mode;            // IceBond::TENSILE or IceBond::SHEAR
   double sigma, tau;   // Eqs. 9-10 at breakage
 };

@@ -1,8 +1,9 @@
 /* LIGGGHTS-ICE: dump ice/bond/vtk (see dump_ice_bond_vtk.h).
 
    dump ID group ice/bond/vtk N name.pvd
-   every N steps writes name_STEP_bonds.vtp (intact bonds with a point of either atom in the
-   group, as lines; cell data id1 id2 strain fn fs mb mt sigma tau strength_used) and
+   every N steps writes name_STEP_bonds.vtp (intact bonds with either atom in the group, as
+   lines, state 0, cell data id1 id2 strain fn fs mb mt sigma tau strength_used; then every bond
+   broken so far, where it broke, state 1 tensile or 2 shear, with sigma and tau at breakage) and
    name_STEP_breaks.vtp (every break so far, as points at the contact point; point data
    direction mode sigma tau step time id1 id2), and rewrites name.pvd, which lists both per
    frame (two parts of one time series, time = simulation time). Gathered on rank 0. */
@@ -12,6 +13,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <limits>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
@@ -116,33 +118,50 @@ void DumpIceBondVTK::write()
   write_pvd();
 }
 
+// Intact bonds (state 0) at the atoms' current places, then every bond broken so far (state 1
+// tensile, 2 shear) where it was when it broke, with its stresses at breakage.
 void DumpIceBondVTK::write_bonds(const std::vector<IceBondValues> &all, const std::string &file)
 {
-  const vtkIdType n = all.size();
+  const vtkIdType nintact = all.size(), n = nintact + breaks.size();
   vtkSmartPointer<vtkPoints> pts = vtkSmartPointer<vtkPoints>::New();
   pts->SetDataTypeToDouble();
   pts->SetNumberOfPoints(2 * n);
   vtkSmartPointer<vtkCellArray> lines = vtkSmartPointer<vtkCellArray>::New();
   vtkSmartPointer<vtkIntArray> id1 = int_array("id1", n), id2 = int_array("id2", n);
+  vtkSmartPointer<vtkIntArray> state = int_array("state", n);
   const char *names[] = {"strain", "fn", "fs", "mb", "mt", "sigma", "tau", "strength_used"};
   vtkSmartPointer<vtkDoubleArray> arr[8];
   for (int k = 0; k < 8; k++) arr[k] = double_array(names[k], 1, n);
   for (vtkIdType c = 0; c < n; c++) {
-    const IceBondValues &b = all[c];
-    pts->SetPoint(2 * c, b.xi);
-    pts->SetPoint(2 * c + 1, b.xj);
     vtkIdType ids[2] = {2 * c, 2 * c + 1};
     lines->InsertNextCell(2, ids);
-    id1->SetValue(c, b.tag_i);
-    id2->SetValue(c, b.tag_j);
-    const IceBond::Coeffs &k = bond->coeffs(b.type);
-    const double used = std::max(b.sigma / k.sigma_max, b.tau / k.tau_max);
-    const double val[8] = {b.strain, b.fn, b.fs, b.mb, b.mt, b.sigma, b.tau, used};
-    for (int j = 0; j < 8; j++) arr[j]->SetValue(c, val[j]);
+    if (c < nintact) {
+      const IceBondValues &b = all[c];
+      pts->SetPoint(2 * c, b.xi);
+      pts->SetPoint(2 * c + 1, b.xj);
+      id1->SetValue(c, b.tag_i);
+      id2->SetValue(c, b.tag_j);
+      state->SetValue(c, IceBond::INTACT);
+      const IceBond::Coeffs &k = bond->coeffs(b.type);
+      const double used = std::max(b.sigma / k.sigma_max, b.tau / k.tau_max);
+      const double val[8] = {b.strain, b.fn, b.fs, b.mb, b.mt, b.sigma, b.tau, used};
+      for (int j = 0; j < 8; j++) arr[j]->SetValue(c, val[j]);
+    } else {
+      const IceBreakEvent &e = breaks[c - nintact];
+      pts->SetPoint(2 * c, e.xi);
+      pts->SetPoint(2 * c + 1, e.xj);
+      id1->SetValue(c, e.tag_i);
+      id2->SetValue(c, e.tag_j);
+      state->SetValue(c, e.mode);
+      const double nan = std::numeric_limits<double>::quiet_NaN();   // not kept for broken bonds
+      const double val[8] = {nan, nan, nan, nan, nan, e.sigma, e.tau, nan};
+      for (int j = 0; j < 8; j++) arr[j]->SetValue(c, val[j]);
+    }
   }
   vtkSmartPointer<vtkPolyData> poly = vtkSmartPointer<vtkPolyData>::New();
   poly->SetPoints(pts);
   poly->SetLines(lines);
+  poly->GetCellData()->AddArray(state);
   poly->GetCellData()->AddArray(id1);
   poly->GetCellData()->AddArray(id2);
   for (int k = 0; k < 8; k++) poly->GetCellData()->AddArray(arr[k]);

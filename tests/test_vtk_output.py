@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """dump ice/bond/vtk on the example plate under mpirun -np 2, read back with VTK's Python
 module: the .pvd lists every frame with both parts; the last frame holds as many bond lines as
-thermo counts intact bonds and as many break points as broken bonds; the cell data obey Eq. 9
+thermo counts intact bonds (state 0) plus broken ones (state = mode), and as many break points
+as broken bonds; the cell data of the intact bonds obey Eq. 9
 (sigma = -F^n/A + |M^s| R/I, R = 0.05 m) and the line lengths match the strains."""
 import math
 import os
@@ -33,20 +34,23 @@ def read(name):
 
 bonds = read("bonds_3000_bonds.vtp")
 breaks = read("bonds_3000_breaks.vtp")
-lmp.check(bonds.GetNumberOfLines() == last["nb[1]"],
-          "%d bond lines = intact bonds in thermo" % bonds.GetNumberOfLines())
+state = vtk_to_numpy(bonds.GetCellData().GetArray("state"))
+lmp.check(bonds.GetNumberOfLines() == last["nb[1]"] + last["nb[2]"] and (state == 0).sum() == last["nb[1]"],
+          "%d bond lines: the intact bonds of thermo (state 0) and the broken ones" % bonds.GetNumberOfLines())
+lmp.check(set(np.unique(state[state > 0])) <= {1, 2} and (state > 0).sum() == last["nb[2]"],
+          "broken bonds carry their mode as state (1 tensile, 2 shear)")
 lmp.check(breaks.GetNumberOfPoints() == last["nb[2]"] > 0,
           "%d break points = broken bonds in thermo" % breaks.GetNumberOfPoints())
 
 cd = bonds.GetCellData()
-col = {name: vtk_to_numpy(cd.GetArray(name)) for name in ("fn", "mb", "sigma", "strain")}
+col = {name: vtk_to_numpy(cd.GetArray(name))[state == 0] for name in ("fn", "mb", "sigma", "strain")}
 R = 0.05
 A, I = math.pi * R * R, math.pi * R ** 4 / 4
 sigma = -col["fn"] / A + col["mb"] * R / I
 lmp.check(np.allclose(sigma, col["sigma"], rtol=1e-9, atol=1e-6 * np.abs(col["sigma"]).max()),
           "cell data satisfy Eq. 9")
 p = vtk_to_numpy(bonds.GetPoints().GetData())
-length = np.linalg.norm(p[1::2] - p[0::2], axis=1)
+length = np.linalg.norm(p[1::2] - p[0::2], axis=1)[state == 0]
 lmp.check(np.allclose(length, 0.1 * (1 + col["strain"]), rtol=1e-9), "line lengths = r0 (1 + strain)")
 d = vtk_to_numpy(breaks.GetPointData().GetArray("direction"))
 lmp.check(np.allclose(np.linalg.norm(d, axis=1), 1.0), "break directions are unit vectors")
