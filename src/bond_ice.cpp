@@ -154,6 +154,9 @@ FixIceBondHistory *BondIce::history()
     ifix = modify->find_fix(HISTORY_ID);
   }
   hist_ = static_cast<FixIceBondHistory *>(modify->fix[ifix]);
+  if (hist_->slots() != atom->bond_per_atom)
+    error->all(FLERR, "Bond style ice: the bond history has another number of bond slots per atom "
+               "than this system ('extra bond per atom' changed)");
   return hist_;
 }
 

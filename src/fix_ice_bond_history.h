@@ -27,6 +27,7 @@ class FixIceBondHistory : public Fix {
   int setmask() { return 0; }
 
   double *slot(int i, int m) { return hist[i] + m * nvalues; }
+  int slots() const { return maxbond; }
   void remove_slot(int i, int m);   // the atom's last bond moves into slot m
   void set_slot_zero(int i, int m);
 
