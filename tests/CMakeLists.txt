@@ -11,6 +11,11 @@ target_include_directories(test_ice_bond_kernel PRIVATE "${PROJECT_SOURCE_DIR}/s
 target_link_libraries(test_ice_bond_kernel PRIVATE GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(test_ice_bond_kernel)
 
+add_executable(test_ice_wave_dispersion unit/test_ice_wave_dispersion.cpp)
+target_include_directories(test_ice_wave_dispersion PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(test_ice_wave_dispersion PRIVATE GTest::gtest_main)
+gtest_discover_tests(test_ice_wave_dispersion)
+
 # ice_deck_test(NAME script.py [args...]): a Python deck test run from the repository root.
 function(ice_deck_test name)
   add_test(NAME ${name} COMMAND ${ICE_PYTHON} ${ARGN} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
@@ -35,3 +40,8 @@ ice_deck_test(errors tests/test_errors.py)
 ice_deck_test(packing tests/test_packing.py)
 ice_deck_test(calibration tests/test_calibration.py)
 ice_deck_test(wave_field tests/test_wave_field.py)
+
+# the ice-wave tool against the seed's anchors (h = 1 m, H = 100 m): k2 about 0.06 1/m at a
+# 6.28 s period and 0.09 1/m at 3.14 s; bad options stop with a message
+add_test(NAME ice_wave_tool COMMAND ${ICE_PYTHON} tests/test_ice_wave_tool.py WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
+set_tests_properties(ice_wave_tool PROPERTIES ENVIRONMENT "ICE_WAVE=$<TARGET_FILE:ice-wave>")
