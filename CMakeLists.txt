@@ -57,9 +57,10 @@ add_executable(liggghts "${ICE_MAIN_SOURCE}")
 target_link_libraries(liggghts PRIVATE liggghts_ice)
 set_target_properties(liggghts PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 
-# ice-wave: the wave numbers of the seed's transmitted wave (header-only solver in src/)
+# ice-wave: the seed's transmitted wave from the incident one (header-only solvers in src/)
 add_executable(ice-wave tools/ice_wave.cpp)
 target_include_directories(ice-wave PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(ice-wave PRIVATE Eigen3::Eigen)
 set_target_properties(ice-wave PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin" CXX_STANDARD 11)
 
 include(CTest)

@@ -16,6 +16,11 @@ target_include_directories(test_ice_wave_dispersion PRIVATE "${PROJECT_SOURCE_DI
 target_link_libraries(test_ice_wave_dispersion PRIVATE GTest::gtest_main)
 gtest_discover_tests(test_ice_wave_dispersion)
 
+add_executable(test_ice_wave_transmission unit/test_ice_wave_transmission.cpp)
+target_include_directories(test_ice_wave_transmission PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(test_ice_wave_transmission PRIVATE GTest::gtest_main Eigen3::Eigen)
+gtest_discover_tests(test_ice_wave_transmission)
+
 # ice_deck_test(NAME script.py [args...]): a Python deck test run from the repository root.
 function(ice_deck_test name)
   add_test(NAME ${name} COMMAND ${ICE_PYTHON} ${ARGN} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
@@ -41,7 +46,6 @@ ice_deck_test(packing tests/test_packing.py)
 ice_deck_test(calibration tests/test_calibration.py)
 ice_deck_test(wave_field tests/test_wave_field.py)
 
-# the ice-wave tool against the seed's anchors (h = 1 m, H = 100 m): k2 about 0.06 1/m at a
-# 6.28 s period and 0.09 1/m at 3.14 s; bad options stop with a message
+# the ice-wave tool against the seed's Table 1 (h = 1 m, H = 100 m); bad options stop with a message
 add_test(NAME ice_wave_tool COMMAND ${ICE_PYTHON} tests/test_ice_wave_tool.py WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
 set_tests_properties(ice_wave_tool PROPERTIES ENVIRONMENT "ICE_WAVE=$<TARGET_FILE:ice-wave>")
