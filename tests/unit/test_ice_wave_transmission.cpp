@@ -2,23 +2,10 @@
 #include <gtest/gtest.h>
 #include <cmath>
 #include "ice_wave_transmission.h"
+#include "seed_sea.h"
 
 using namespace IceWave;
 
-namespace {
-Sea seed_sea(double period)
-{
-  Sea s;
-  s.omega = 2.0 * M_PI / period;
-  s.H = 100.0;
-  s.h = 1.0;
-  s.E = 6.0e9;
-  s.nu = 0.3;
-  s.rho_i = 922.5;
-  s.rho_w = 1025.0;
-  return s;
-}
-}  // namespace
 
 TEST(IceWaveTransmission, ComplexRootSolvesTheDispersionRelation)
 {
