@@ -56,7 +56,7 @@ FixWaveIce::FixWaveIce(LAMMPS *lmp, int narg, char **arg) :
   size_vector = 2;
   global_freq = 1;
   extscalar = extvector = 0;
-  time_integrate = 1;
+  time_integrate = 0;   // sets v_y only; the integrator (fix nve/sphere) moves the atoms
 }
 
 int FixWaveIce::setmask()
