@@ -87,7 +87,7 @@ void ComputeIceFragments::compute_vector()
   if (invoked_peratom != update->ntimestep) compute_peratom();
   std::vector<int> mine(atom->nlocal), all;
   for (int i = 0; i < atom->nlocal; i++) mine[i] = static_cast<int>(label[i]);
-  ice_gather_to_root(world, mine.empty() ? (const int *) NULL : &mine[0], mine.size(), all);
+  ice_gather_to_root(world, mine, 0, all);
   double v[4] = {0.0, 0.0, 0.0, 0.0};
   if (comm->me == 0) {
     std::map<int, int> size;

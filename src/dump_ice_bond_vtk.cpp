@@ -99,12 +99,11 @@ void DumpIceBondVTK::write()
     mine.push_back(v);
   }
   std::vector<IceBondValues> all;
-  ice_gather_to_root(world, mine.empty() ? (const IceBondValues *) NULL : &mine[0], mine.size(), all);
+  ice_gather_to_root(world, mine, 0, all);
 
   const std::vector<IceBreakEvent> &log = bond->event_log();
   std::vector<IceBreakEvent> fresh;
-  const int nnew = log.size() - cursor;
-  ice_gather_to_root(world, nnew ? &log[cursor] : (const IceBreakEvent *) NULL, nnew, fresh);
+  ice_gather_to_root(world, log, cursor, fresh);
   cursor = log.size();
   if (me != 0) return;
 

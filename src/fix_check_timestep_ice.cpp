@@ -182,17 +182,9 @@ void FixCheckTimestepIce::apply_stiffness()
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   double **x = atom->x;
-  double *radius = atom->radius, *rmass = atom->rmass;
+  double *radius = atom->radius;
   int *tag = atom->tag;
-  // u = M^-1/2 s on local atoms, shared with the ghosts
-  for (int i = 0; i < nlocal; i++) {
-    const double sm = 1.0 / std::sqrt(rmass[i]);
-    const double si = 1.0 / std::sqrt(0.4 * rmass[i] * radius[i] * radius[i]);
-    for (int k = 0; k < 3; k++) {
-      u[i][k] = s[i][k] * sm;
-      u[i][k + 3] = s[i][k + 3] * si;
-    }
-  }
+  scale_by_inverse_root_mass(s, u);   // u = M^-1/2 s on local atoms, shared with the ghosts
   comm_src = u;
   comm->forward_comm_fix(this);
   for (int i = 0; i < nall; i++)
@@ -221,12 +213,20 @@ void FixCheckTimestepIce::apply_stiffness()
   }
   comm_src = y;
   comm->reverse_comm_fix(this);
-  for (int i = 0; i < nlocal; i++) {
+  scale_by_inverse_root_mass(y, y);
+}
+
+// dst = M^-1/2 src on local atoms: 1/sqrt(m) for the translations, 1/sqrt(2/5 m r^2) for the
+// rotations
+void FixCheckTimestepIce::scale_by_inverse_root_mass(double **src, double **dst)
+{
+  double *radius = atom->radius, *rmass = atom->rmass;
+  for (int i = 0; i < atom->nlocal; i++) {
     const double sm = 1.0 / std::sqrt(rmass[i]);
     const double si = 1.0 / std::sqrt(0.4 * rmass[i] * radius[i] * radius[i]);
     for (int k = 0; k < 3; k++) {
-      y[i][k] *= sm;
-      y[i][k + 3] *= si;
+      dst[i][k] = src[i][k] * sm;
+      dst[i][k + 3] = src[i][k + 3] * si;
     }
   }
 }

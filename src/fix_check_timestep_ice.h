@@ -44,6 +44,7 @@ class FixCheckTimestepIce : public Fix {
   void check();
   double estimate();
   void apply_stiffness();
+  void scale_by_inverse_root_mass(double **src, double **dst);
 };
 
 }

@@ -69,7 +69,7 @@ void FixIceBreaks::end_of_step()
   MPI_Allreduce(&n, &any, 1, MPI_INT, MPI_MAX, world);
   if (!any) return;
   std::vector<IceBreakEvent> all;
-  ice_gather_to_root(world, n ? &log[cursor] : (const IceBreakEvent *) NULL, n, all);
+  ice_gather_to_root(world, log, cursor, all);
   cursor = log.size();
   if (comm->me != 0) return;
   std::sort(all.begin(), all.end(), earlier);

@@ -8,10 +8,12 @@
 
 namespace LAMMPS_NS {
 
-// Rank 0 receives all ranks' n records of type T (a plain struct) in rank order; others get none.
+// Rank 0 receives every rank's records mine[first..] (T a plain struct), in rank order; the
+// other ranks get none.
 template <class T>
-void ice_gather_to_root(MPI_Comm world, const T *mine, int n, std::vector<T> &all)
+void ice_gather_to_root(MPI_Comm world, const std::vector<T> &mine, size_t first, std::vector<T> &all)
 {
+  const int n = mine.size() > first ? int(mine.size() - first) : 0;
   int me, nprocs;
   MPI_Comm_rank(world, &me);
   MPI_Comm_size(world, &nprocs);
@@ -25,7 +27,7 @@ void ice_gather_to_root(MPI_Comm world, const T *mine, int n, std::vector<T> &al
       total += counts[p];
     }
   all.resize(me == 0 ? total / sizeof(T) : 0);
-  MPI_Gatherv((void *) mine, bytes, MPI_BYTE, all.empty() ? NULL : (void *) &all[0], &counts[0],
+  MPI_Gatherv(n ? (void *) &mine[first] : NULL, bytes, MPI_BYTE, all.empty() ? NULL : (void *) &all[0], &counts[0],
               &displs[0], MPI_BYTE, 0, world);
 }
 
