@@ -32,6 +32,19 @@ def run(deck, variables=None, np=1, logfile=None, check=True, timeout=600):
     return p.returncode, p.stdout
 
 
+def make_packing(path, width, height, seed):
+    """A packing from scripts/make-packing (a quasi-2D layer, the seed's diameters) at path."""
+    subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make-packing"), "--width", repr(width),
+                    "--height", repr(height), "--seed", str(seed), "-o", path], check=True, stdout=subprocess.PIPE)
+    return path
+
+
+def data_atoms(path):
+    """The Atoms section of a data file as rows of numbers (id type x y z diameter density mol)."""
+    lines = open(path).read().split("Atoms")[1].splitlines()
+    return [[float(w) for w in line.split()] for line in lines if line.strip()]
+
+
 def thermo(text):
     """All thermo tables of a run's output, concatenated: a list of dicts keyed by column."""
     rows, cols = [], None

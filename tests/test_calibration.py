@@ -10,7 +10,6 @@ scripts/make-packing:
   break in both modes."""
 import importlib.machinery
 import os
-import subprocess
 import numpy as np
 import lmp
 
@@ -21,9 +20,7 @@ OUT = os.path.join(lmp.ROOT, "out", "test_calibration")
 DECK = "input/calibration/uniaxial.in"
 E_FULL = {"tension": 2.99e9, "compression": 3.57e9}
 os.makedirs(OUT, exist_ok=True)
-spec = os.path.join(OUT, "specimen.data")
-subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "make-packing"), "--width", "1.0",
-                "--height", "2.0", "--seed", "3", "-o", spec], check=True, stdout=subprocess.PIPE)
+spec = lmp.make_packing(os.path.join(OUT, "specimen.data"), 1.0, 2.0, 3)
 
 
 def run(mode, np_, strain_end):

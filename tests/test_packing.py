@@ -5,7 +5,6 @@ it), and is reproducible: the same seed gives the same file, another seed anothe
 import filecmp
 import math
 import os
-import subprocess
 import numpy as np
 import lmp
 
@@ -14,13 +13,9 @@ os.makedirs(OUT, exist_ok=True)
 
 
 def make(seed, name):
-    path = os.path.join(OUT, name)
-    subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "make-packing"), "--width", "1.5",
-                    "--height", "1.5", "--seed", str(seed), "-o", path], check=True, stdout=subprocess.PIPE)
-    text = open(path).read()
-    box = [float(l.split()[1]) for l in text.splitlines() if l.endswith(("xlo xhi", "ylo yhi"))]
-    atoms = np.array([[float(w) for w in l.split()] for l in text.split("Atoms")[1].splitlines() if l.strip()])
-    return path, box, atoms
+    path = lmp.make_packing(os.path.join(OUT, name), 1.5, 1.5, seed)
+    box = [float(l.split()[1]) for l in open(path).read().splitlines() if l.endswith(("xlo xhi", "ylo yhi"))]
+    return path, box, np.array(lmp.data_atoms(path))
 
 
 p1, box, a = make(7, "a.data")

@@ -6,7 +6,6 @@ within 1 % of A2 (after the preparation to A2 cos(k2 x)), and no bond breaks; th
 2 ranks gives the same displacements."""
 import math
 import os
-import subprocess
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
@@ -15,11 +14,8 @@ import lmp
 A2, K2, OMEGA, DT = 0.001, 1.2, 10.0, 1.24e-5
 OUT = os.path.join(lmp.ROOT, "out", "test_wave_field")
 os.makedirs(OUT, exist_ok=True)
-spec = os.path.join(OUT, "floe.data")
-subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "make-packing"), "--width",
-                repr(2 * math.pi / K2), "--height", "1.0", "--seed", "4", "-o", spec], check=True,
-               stdout=subprocess.PIPE)
-atoms = np.array([[float(w) for w in l.split()] for l in open(spec).read().split("Atoms")[1].splitlines() if l.strip()])
+spec = lmp.make_packing(os.path.join(OUT, "floe.data"), 2 * math.pi / K2, 1.0, 4)
+atoms = np.array(lmp.data_atoms(spec))
 y0 = dict(zip(atoms[:, 0].astype(int), atoms[:, 3]))
 
 
