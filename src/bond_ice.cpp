@@ -279,7 +279,7 @@ void BondIce::compute_bonds()
         e.time = update->get_cur_time();
         e.tag_i = tag[a];
         e.tag_j = tag[b];
-        const Vec c = p.xi + (r.d * p.ri / (p.ri + p.rj)) * r.n;
+        const Vec c = p.xi + contact_offset(r.d, p.ri, p.rj) * r.n;
         for (int k = 0; k < 3; k++) {
           e.x[k] = c[k];
           e.n[k] = r.n[k];

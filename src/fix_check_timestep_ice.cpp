@@ -197,7 +197,7 @@ void FixCheckTimestepIce::apply_stiffness()
     const Vec xi(x[a][0], x[a][1], x[a][2]), xj(x[b][0], x[b][1], x[b][2]);
     const double d = (xj - xi).norm();
     const Vec nn = (xj - xi) / d;
-    const double ci = d * radius[a] / (radius[a] + radius[b]);
+    const double ci = contact_offset(d, radius[a], radius[b]);
     const bool touching = d <= radius[a] + radius[b];
     Vec fi, ti, tj;
     linear_response(bond->coeffs(bondlist[n][2]), bond->pairing(), Section(radius[a], radius[b]), nn,

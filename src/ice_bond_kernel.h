@@ -100,6 +100,13 @@ struct Result {
   int mode;        // INTACT, TENSILE or SHEAR
 };
 
+// Distance of the contact point from the centre of sphere i: the point divides the bond in the
+// ratio of the radii, so a rigid rotation of the pair produces no shear.
+inline double contact_offset(double d, double ri, double rj)
+{
+  return d * ri * (1.0 / (ri + rj));
+}
+
 // Keep a history vector normal to the new axis with its magnitude: the incremental force and
 // moments follow the bond as it rotates.
 inline void rotate_to_axis(Vec &v, const Vec &n)
@@ -142,10 +149,8 @@ inline void step(const Coeffs &c, int pairing, const Kinematics &p, double dt, H
   // normal force (Eq. 4)
   const double fn = c.kn * sec.A * (h.r0 - d);
 
-  // shear force (Eqs. 5-6): relative velocity of the contact point, normal to the axis.
-  // The contact point divides the bond in the ratio of the radii, so a rigid rotation of the
-  // pair produces no shear.
-  const double ci = d * p.ri * (1.0 / (p.ri + p.rj));
+  // shear force (Eqs. 5-6): relative velocity of the contact point, normal to the axis
+  const double ci = contact_offset(d, p.ri, p.rj);
   const double cj = d - ci;
   rotate_to_axis(h.fs, n);
   Vec vrel = p.vj - p.vi - (ci * p.wi + cj * p.wj).cross(n);
