@@ -45,8 +45,7 @@ ice_generate_styles()
 
 # The engine is third-party code: build it quietly; the package keeps its warnings.
 set_source_files_properties(${ICE_ENGINE_SOURCES} ${ICE_MAIN_SOURCE} PROPERTIES COMPILE_OPTIONS "-w")
-# -fno-math-errno: square roots inline, without the errno branch (nothing reads errno)
-set_source_files_properties(${ICE_PACKAGE_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Wno-unused-parameter;-fno-math-errno")
+set_source_files_properties(${ICE_PACKAGE_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Wno-unused-parameter")
 
 add_library(liggghts_ice SHARED ${ICE_ENGINE_SOURCES} ${ICE_PACKAGE_SOURCES})
 target_include_directories(liggghts_ice PUBLIC "${ICE_STAGE_DIR}")

@@ -7,8 +7,8 @@
    u(x) = A2 cos(k2 x): v_y = A2 cos(k2 x_i) dr/dt, r = (1 - cos(pi s/T))/2, s the time since
    the fix started. x motion and rotations stay free; f_y of the group is zeroed so that the
    integrator does not alter the imposed v_y. The velocity of the coming half step is set at
-   the start and at the end of each step, so the fix works before or after the integrator
-   (y advances by dt times the velocity at the half step: the midpoint rule).
+   setup and at the end of each step, after the integrator's final half step whichever fix
+   comes first, so y advances by dt times the velocity at the half step (the midpoint rule).
    Global scalar: the wave time t (negative during the ramp); vector: [t, tau = 2 t/(2 pi/omega)]. */
 
 #include "fix_wave_ice.h"
@@ -61,7 +61,7 @@ FixWaveIce::FixWaveIce(LAMMPS *lmp, int narg, char **arg) :
 
 int FixWaveIce::setmask()
 {
-  return INITIAL_INTEGRATE | POST_FORCE | FINAL_INTEGRATE;
+  return POST_FORCE | FINAL_INTEGRATE;
 }
 
 void FixWaveIce::init()
@@ -74,38 +74,28 @@ double FixWaveIce::wave_time(bigint step) const
   return (step - origin) * update->dt - ramp;
 }
 
-double FixWaveIce::velocity(double x, double t) const
-{
-  if (t < 0.0) {   // the ramp: u = A2 cos(k x) r(s), s = t + ramp in [0, ramp)
-    const double s = t + ramp;
-    return amplitude * std::cos(k * x + phase0) * 0.5 * M_PI / ramp * std::sin(M_PI * s / ramp);
-  }
-  return amplitude * omega * std::sin(k * x + phase0 - omega * t);
-}
-
-double FixWaveIce::displacement(double x, double t) const
-{
-  if (t < 0.0) return amplitude * std::cos(k * x + phase0) * 0.5 * (1.0 - std::cos(M_PI * (t + ramp) / ramp));
-  return amplitude * std::cos(k * x + phase0 - omega * t);
-}
-
+// v_y of the group at wave time t: one trigonometric function per particle, the time factors
+// once per call
 void FixWaveIce::impose(double t)
 {
   double **x = atom->x, **v = atom->v;
   int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit) v[i][1] = velocity(x[i][0], t);
+  const int nlocal = atom->nlocal;
+  if (t < 0.0) {   // the ramp: u = A2 cos(k x) r(s), s = t + ramp in [0, ramp)
+    const double rate = amplitude * 0.5 * M_PI / ramp * std::sin(M_PI * (t + ramp) / ramp);
+    for (int i = 0; i < nlocal; i++)
+      if (mask[i] & groupbit) v[i][1] = rate * std::cos(k * x[i][0] + phase0);
+    return;
+  }
+  const double speed = amplitude * omega, shift = phase0 - omega * t;
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) v[i][1] = speed * std::sin(k * x[i][0] + shift);
 }
 
 void FixWaveIce::setup(int)
 {
   post_force(0);
   impose(wave_time(update->ntimestep) + 0.5 * update->dt);
-}
-
-void FixWaveIce::initial_integrate(int)
-{
-  impose(wave_time(update->ntimestep) - 0.5 * update->dt);   // ntimestep is already n+1
 }
 
 void FixWaveIce::post_force(int)

@@ -20,17 +20,12 @@ class FixWaveIce : public Fix {
   int setmask();
   void init();
   void setup(int);
-  void initial_integrate(int);
   void post_force(int);
   void final_integrate();
   double compute_scalar();
   double compute_vector(int);
   void write_restart(FILE *);
   void restart(char *);
-
-  // the imposed vertical velocity and displacement at x and wave time t (t < 0: the ramp)
-  double velocity(double x, double t) const;
-  double displacement(double x, double t) const;
 
  private:
   double amplitude, k, omega, ramp, phase0;

@@ -95,8 +95,8 @@ struct Result {
   Vec n;           // unit bond axis, i to j
   double d;        // current length
   double fn;       // F_b^n, compression positive (Eq. 4)
-  double sigma;    // Eq. 9, evaluated when the bond breaks
-  double tau;      // Eq. 10, evaluated when the bond breaks
+  double sigma;    // Eq. 9
+  double tau;      // Eq. 10
   int mode;        // INTACT, TENSILE or SHEAR
 };
 
@@ -108,14 +108,14 @@ inline double contact_offset(double d, double ri, double rj)
 }
 
 // Keep a history vector normal to the new axis with its magnitude: the incremental force and
-// moments follow the bond as it rotates. (|v - (v.n) n|^2 = |v|^2 - (v.n)^2 for a unit n.)
+// moments follow the bond as it rotates.
 inline void rotate_to_axis(Vec &v, const Vec &n)
 {
   const double vn = v.dot(n);
   if (vn == 0.0) return;   // already normal (always so for the bending moment in quasi-2D)
   const double mag2 = v.squaredNorm();
-  const double now2 = mag2 - vn * vn;
   v -= vn * n;
+  const double now2 = v.squaredNorm();
   if (now2 > 0.0) v *= std::sqrt(mag2 / now2);
 }
 
@@ -124,20 +124,6 @@ inline void stresses(const Section &sec, double fn, const History &h, double &si
 {
   sigma = -fn * sec.invA + h.mb.norm() * sec.R_over_I;               // Eq. 9
   tau = h.fs.norm() * sec.invA + std::fabs(h.mt) * sec.R_over_J;     // Eq. 10
-}
-
-// Whether the bond breaks: sigma > sigma_max or tau > tau_max (Eqs. 9-10), tested on squares so
-// that the hot path takes no square roots ( |a| c > b  <=>  b < 0  or  a^2 c^2 > b^2 ).
-inline bool exceeds(const Vec &a, double c, double b)
-{
-  return b < 0.0 || a.squaredNorm() * c * c > b * b;
-}
-
-inline int break_mode(const Coeffs &c, const Section &sec, double fn, const History &h)
-{
-  if (exceeds(h.mb, sec.R_over_I, c.sigma_max * h.strength + fn * sec.invA)) return TENSILE;
-  if (exceeds(h.fs, sec.invA, c.tau_max * h.strength - std::fabs(h.mt) * sec.R_over_J)) return SHEAR;
-  return INTACT;
 }
 
 // Elastic energy stored in the bond (normal, shear, bending and twisting springs).
@@ -186,8 +172,9 @@ inline void step(const Coeffs &c, int pairing, const Kinematics &p, double dt, H
   out.mode = INTACT;
   out.sigma = out.tau = 0.0;
   if (Breakable) {
-    out.mode = break_mode(c, sec, fn, h);
-    if (out.mode != INTACT) stresses(sec, fn, h, out.sigma, out.tau);
+    stresses(sec, fn, h, out.sigma, out.tau);
+    if (out.sigma > c.sigma_max * h.strength) out.mode = TENSILE;
+    else if (out.tau > c.tau_max * h.strength) out.mode = SHEAR;
   }
 
   const Vec fj = fn * n + h.fs;

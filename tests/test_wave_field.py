@@ -3,7 +3,8 @@
 k2 = 1.2 1/m, 1 m thick, A2 = 1 mm, omega = 10 1/s): at the VTK frames tau = 0, 0.5 and 1 every
 particle's vertical displacement from the packing equals the imposed A2 cos(k2 x - omega t)
 within 1 % of A2 (after the preparation to A2 cos(k2 x)), and no bond breaks; the run on
-2 ranks gives the same displacements."""
+2 ranks gives the same displacements, and so does the deck with fix wave/ice placed after the
+integrator."""
 import math
 import os
 import numpy as np
@@ -19,9 +20,9 @@ atoms = np.array(lmp.data_atoms(spec))
 y0 = dict(zip(atoms[:, 0].astype(int), atoms[:, 3]))
 
 
-def frames(np_):
-    out = os.path.join(OUT, "np%d" % np_)
-    _, text = lmp.run("input/wave/wave.in", {"specimen": spec, "k2": K2, "omega": OMEGA, "A2": A2,
+def frames(np_, deck="input/wave/wave.in", name=""):
+    out = os.path.join(OUT, "np%d%s" % (np_, name))
+    _, text = lmp.run(deck, {"specimen": spec, "k2": K2, "omega": OMEGA, "A2": A2,
                                              "ramp": 0.05, "tau_end": 1.0, "out": out}, np=np_)
     steps = sorted(int(f[10:-4]) for f in os.listdir(out) if f.startswith("particles_") and f[10].isdigit())
     res = []
@@ -46,3 +47,14 @@ for step, ids, p in f1:
 f2, _ = frames(2)
 same = all(np.allclose(a[2][np.argsort(a[1])], b[2][np.argsort(b[1])], atol=1e-9) for a, b in zip(f1, f2))
 lmp.check(len(f2) == len(f1) and same, "the same displacements on 2 ranks")
+
+# the same deck with the wave fix defined after fix nve/sphere
+lines = open(os.path.join(lmp.ROOT, "input", "wave", "wave.in")).read().splitlines()
+wave = next(i for i, l in enumerate(lines) if l.startswith("fix wave "))
+nve = next(i for i, l in enumerate(lines) if l.startswith("fix nve "))
+lines.insert(nve, lines.pop(wave))
+after = os.path.join(OUT, "wave_after_nve.in")
+open(after, "w").write("\n".join(lines) + "\n")
+f3, _ = frames(1, after, "_after")
+same = all(np.allclose(a[2][np.argsort(a[1])], b[2][np.argsort(b[1])], atol=1e-12) for a, b in zip(f1, f3))
+lmp.check(len(f3) == len(f1) and same, "the same displacements with fix wave/ice after the integrator")

@@ -1,5 +1,4 @@
 // Unit tests of the ice bond kernel (src/ice_bond_kernel.h), free of the engine.
-#include <cstdlib>
 #include <gtest/gtest.h>
 #include "ice_bond_kernel.h"
 
@@ -109,41 +108,12 @@ TEST(IceBondKernel, CompressionIsNotTension)
   p.xj = Vec(0.1 - 2.0 * kSeed.sigma_max / kSeed.kn, 0.0, 0.0);
   Result r;
   step<true, true>(kSeed, SEED, p, 1e-5, h, r);
-  double sigma, tau;
-  stresses(Section(p.ri, p.rj), r.fn, h, sigma, tau);
-  EXPECT_LT(sigma, 0.0);
+  EXPECT_LT(r.sigma, 0.0);
   EXPECT_EQ(r.mode, INTACT);
   p.xj = Vec(0.1 + 2.0 * kSeed.sigma_max / kSeed.kn, 0.0, 0.0);
   step<true, true>(kSeed, SEED, p, 1e-5, h, r);
   EXPECT_EQ(r.mode, TENSILE);
   EXPECT_NEAR(r.sigma, 2.0 * kSeed.sigma_max, 1e-6 * kSeed.sigma_max);
-}
-
-TEST(IceBondKernel, BreakTestWithoutRootsIsEqs9And10)
-{
-  // break_mode() compares squares; it must decide as sigma > sigma_max, tau > tau_max do
-  const Section sec(0.05, 0.04);
-  std::srand(7);
-  auto u = []() { return 2.0 * std::rand() / RAND_MAX - 1.0; };
-  int seen[3] = {0, 0, 0};
-  for (int k = 0; k < 20000; k++) {
-    History h = fresh();
-    const double scale = kSeed.sigma_max * sec.A;
-    h.fs = 1.5 * scale * Vec(u(), u(), 0.0);
-    h.mb = 1.5 * scale * sec.I / sec.A / 0.05 * Vec(0.0, 0.0, u());
-    h.mt = 0.5 * scale * sec.I / sec.A / 0.05 * u();
-    h.strength = 1.0 + 0.5 * u();
-    const double fn = 1.5 * scale * u();
-    double sigma, tau;
-    stresses(sec, fn, h, sigma, tau);
-    const int expected = sigma > kSeed.sigma_max * h.strength ? TENSILE
-                         : tau > kSeed.tau_max * h.strength   ? SHEAR
-                                                              : INTACT;
-    const int mode = break_mode(kSeed, sec, fn, h);
-    EXPECT_EQ(mode, expected) << "sigma " << sigma << " tau " << tau;
-    seen[mode]++;
-  }
-  for (int m = 0; m < 3; m++) EXPECT_GT(seen[m], 1000) << "mode " << m << " hardly sampled";
 }
 
 TEST(IceBondKernel, ElasticEnergyOfEachMode)
