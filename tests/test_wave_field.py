@@ -16,13 +16,14 @@ A2, K2, OMEGA, DT = 0.001, 1.2, 10.0, 1.24e-5
 OUT = os.path.join(lmp.ROOT, "out", "test_wave_field")
 os.makedirs(OUT, exist_ok=True)
 spec = lmp.make_packing(os.path.join(OUT, "floe.data"), 2 * math.pi / K2, 1.0, 4)
+K2 = 2 * math.pi / lmp.data_length(spec)   # the deck's: one wavelength over the floe
 atoms = np.array(lmp.data_atoms(spec))
 y0 = dict(zip(atoms[:, 0].astype(int), atoms[:, 3]))
 
 
 def frames(np_, deck="input/wave/wave.in", name=""):
     out = os.path.join(OUT, "np%d%s" % (np_, name))
-    _, text = lmp.run(deck, {"specimen": spec, "k2": K2, "omega": OMEGA, "A2": A2,
+    _, text = lmp.run(deck, {"specimen": spec, "omega": OMEGA, "A2": A2,
                                              "ramp": 0.05, "tau_end": 1.0, "out": out}, np=np_)
     steps = sorted(int(f[10:-4]) for f in os.listdir(out) if f.startswith("particles_") and f[10].isdigit())
     res = []

@@ -1,0 +1,134 @@
+"""The seed's Table 1 wave/ice cases for the scripts run-wave, run-table and plot-wave-table:
+the table (input/wave/cases.txt), the floe of each case, and the summary of a finished run
+(result.json: alpha, the seed's fragment length, the real fragments, run time).
+
+A module, not a command: `import wavecases` from a script in scripts/."""
+import json
+import math
+import os
+import re
+import subprocess
+
+import numpy as np
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+EXE = os.path.join(ROOT, "build", "bin", "liggghts")
+SIZES = {"fine": (0.075, 0.125), "coarse": (0.15, 0.25)}   # sphere diameters [m]
+
+
+def cases():
+    """Table 1 as {case: {period, omega, A1, k2, A2}}, in the table's order."""
+    table = {}
+    for line in open(os.path.join(ROOT, "input", "wave", "cases.txt")):
+        w = line.split()
+        if w and not w[0].startswith("#"):
+            table[w[0]] = {"period": float(w[1]), "omega": float(w[2]), "A1": float(w[3]), "k2": float(w[4]),
+                           "A2": float(w[5])}
+    return table
+
+
+def computed_transmission(c, exe=EXE):
+    """The case with omega, k2 and A2 from the package's Fox & Squire solver (h = 1 m, H = 100 m)."""
+    tool = os.path.join(os.path.dirname(exe), "ice-wave")
+    r = json.loads(subprocess.run([tool, "--period", repr(c["period"]), "--thickness", "1", "--depth", "100",
+                                   "--amplitude", repr(c["A1"]), "--json"], stdout=subprocess.PIPE,
+                                  text=True, check=True).stdout)
+    return dict(c, omega=r["omega"], k2=r["k2"], A2=r["A2"])
+
+
+def mean_diameter(size):
+    return 0.5 * sum(SIZES[size])
+
+
+def floe(c, size, seed, quiet=False):
+    """The floe of a case (h = 1 m, L = 2 pi/k2, periodic in x), made by scripts/make-packing the
+    first time; floes are shared by the cases of equal k2."""
+    d = SIZES[size]
+    path = os.path.join(ROOT, "out", "wave", "floe_k%g_%s_s%d.data" % (c["k2"], size, seed))
+    if not os.path.exists(path):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make-packing"), "--width",
+                        repr(2 * math.pi / c["k2"]), "--height", "1.0", "--dmin", str(d[0]), "--dmax", str(d[1]),
+                        "--seed", str(seed), "-o", path], check=True,
+                       stdout=subprocess.DEVNULL if quiet else None)
+    return path
+
+
+def run_dir(case, size, transmission="seed", root=None):
+    """Where a case's run goes: ROOT/out/wave (or root)/case<case>_<size>[_computed]."""
+    return os.path.join(root or os.path.join(ROOT, "out", "wave"),
+                        "case%s_%s%s" % (case, size, "_computed" if transmission == "computed" else ""))
+
+
+def frames(run):
+    """The steps of the particles_<step>.vtp frames of a run, in order."""
+    return sorted(int(f[10:-4]) for f in os.listdir(run) if f.startswith("particles_") and f[10:-4].isdigit())
+
+
+def fragment_table(vtp, length):
+    """Fragments of a frame (the c_frag label of compute ice/fragments): rows (label, atoms,
+    length), largest first. Length: the x-extent of the fragment's centres on the periodic floe
+    (the circle of circumference `length` less its largest empty gap) plus its mean diameter."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(vtp)
+    r.Update()
+    p = r.GetOutput()
+    x = vtk_to_numpy(p.GetPoints().GetData())[:, 0] % length
+    lab = vtk_to_numpy(p.GetPointData().GetArray("c_frag")).astype(int)
+    rad = vtk_to_numpy(p.GetPointData().GetArray("radius"))
+    rows = []
+    for f in np.unique(lab):
+        xs = np.sort(x[lab == f])
+        gaps = np.diff(np.append(xs, xs[0] + length))
+        rows.append((int(f), len(xs), length - gaps.max() + 2.0 * rad[lab == f].mean()))
+    return sorted(rows, key=lambda row: (-row[1], row[0]))
+
+
+def summarize(run, case, c, size, np_, tau_end, transmission, wall):
+    """Collect a finished run into run/result.json and run/fragments.txt; returns the summary."""
+    log = open(os.path.join(run, "log.liggghts"), errors="replace").read()
+    final = re.findall(r"^wave: alpha = (\S+) at tau = (\S+), fragment length l = (\S+) m; bonds created (\S+), "
+                       r"broken (\S+) \(tensile (\S+), shear (\S+)\), lost (\S+);", log, re.M)
+    if not final:
+        raise RuntimeError("%s/log.liggghts has no final 'wave:' line: the run did not finish" % run)
+    alpha, tau, l_seed, created, broken, tensile, shear, lost = (float(v) for v in final[-1])
+    loops = [(float(t), int(n)) for t, n in re.findall(r"^Loop time of (\S+) on \d+ procs for \d+ steps with (\d+) atoms",
+                                                    log, re.M)]
+    ratio = [float(v) for v in re.findall(r"dt/dt_crit = (\S+):", log)]
+    a = np.loadtxt(os.path.join(run, "alpha.txt"), ndmin=2)
+    a = a[a[:, 0] >= 0.0]                       # the travelling wave (tau >= 0)
+    amax = max(float(a[:, 1].max()) if len(a) else 0.0, alpha)   # alpha.txt holds every 100th step
+    plateau = float(a[np.argmax(a[:, 1] >= 0.95 * amax), 0]) if amax > 0 else 0.0
+    L, k2 = (float(v) for v in re.findall(r"^wave: floe length L = (\S+) m, k2 = 2 pi/L = (\S+) 1/m", log, re.M)[-1])
+    steps = frames(run)
+    frag = fragment_table(os.path.join(run, "particles_%d.vtp" % steps[-1]), L)
+    with open(os.path.join(run, "fragments.txt"), "w") as f:
+        f.write("# fragments at tau = %.3f (compute ice/fragments): label atoms length[m]\n" % tau)
+        for row in frag:
+            f.write("%d %d %.4f\n" % row)
+    lengths = np.array([row[2] for row in frag])
+    atoms = np.array([row[1] for row in frag])
+    res = {"case": case, "size": size, "D": mean_diameter(size), "transmission": transmission, "np": np_,
+           "tau_end": tau_end, "period": c["period"], "A1": c["A1"], "k2_table": c["k2"], "k2": k2, "A2": c["A2"],
+           "omega": c["omega"], "L": L, "atoms": loops[-1][1], "bonds_created": created, "bonds_broken": broken,
+           "tensile": tensile, "shear": shear, "lost": lost, "alpha": alpha, "alpha_max": amax,
+           "tau_95": plateau, "l_seed": l_seed if broken > 0 else None, "fragments": len(frag),
+           "fragments_multi": int((atoms > 1).sum()),
+           # the mean length of the fragment a particle is in, and the median over fragments of 2+ particles
+           "fragment_length_per_atom": float((lengths * atoms).sum() / atoms.sum()),
+           "fragment_length_median_multi": float(np.median(lengths[atoms > 1])) if (atoms > 1).any() else 0.0,
+           "largest_fragment_atoms": int(atoms.max()), "largest_fragment_length": float(lengths.max()),
+           "dt_over_dt_crit": max(ratio) if ratio else None, "loop_s": sum(t for t, _ in loops), "wall_s": wall}
+    return res
+
+
+def write_result(run, res):
+    with open(os.path.join(run, "result.json"), "w") as f:
+        json.dump(res, f, indent=1)
+
+
+def read_result(run):
+    path = os.path.join(run, "result.json")
+    return json.load(open(path)) if os.path.exists(path) else None
