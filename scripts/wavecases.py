@@ -36,14 +36,20 @@ def computed_transmission(c, exe=EXE):
     return dict(c, omega=r["omega"], k2=r["k2"], A2=r["A2"])
 
 
+def diameters(size):
+    """Sphere diameters of a size: 'fine' (the seed's), 'coarse', or 'dD' (uniform in
+    [0.75 D, 1.25 D], as the seed's range about its mean)."""
+    return SIZES[size] if size in SIZES else (0.75 * float(size[1:]), 1.25 * float(size[1:]))
+
+
 def mean_diameter(size):
-    return 0.5 * sum(SIZES[size])
+    return 0.5 * sum(diameters(size))
 
 
 def floe(c, size, seed, quiet=False):
     """The floe of a case (h = 1 m, L = 2 pi/k2, periodic in x), made by scripts/make-packing the
     first time; floes are shared by the cases of equal k2."""
-    d = SIZES[size]
+    d = diameters(size)
     path = os.path.join(ROOT, "out", "wave", "floe_k%g_%s_s%d.data" % (c["k2"], size, seed))
     if not os.path.exists(path):
         os.makedirs(os.path.dirname(path), exist_ok=True)
@@ -54,10 +60,10 @@ def floe(c, size, seed, quiet=False):
     return path
 
 
-def run_dir(case, size, transmission="seed", root=None):
-    """Where a case's run goes: ROOT/out/wave (or root)/case<case>_<size>[_computed]."""
-    return os.path.join(root or os.path.join(ROOT, "out", "wave"),
-                        "case%s_%s%s" % (case, size, "_computed" if transmission == "computed" else ""))
+def run_dir(case, size, transmission="seed", root=None, dt_factor=1.0):
+    """Where a case's run goes: ROOT/out/wave (or root)/case<case>_<size>[_computed][_dt<f>]."""
+    return os.path.join(root or os.path.join(ROOT, "out", "wave"), "case%s_%s%s%s" % (
+        case, size, "_computed" if transmission == "computed" else "", "_dt%g" % dt_factor if dt_factor != 1 else ""))
 
 
 def frames(run):
@@ -86,7 +92,7 @@ def fragment_table(vtp, length):
     return sorted(rows, key=lambda row: (-row[1], row[0]))
 
 
-def summarize(run, case, c, size, np_, tau_end, transmission, wall):
+def summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
     """Collect a finished run into run/result.json and run/fragments.txt; returns the summary."""
     log = open(os.path.join(run, "log.liggghts"), errors="replace").read()
     final = re.findall(r"^wave: alpha = (\S+) at tau = (\S+), fragment length l = (\S+) m; bonds created (\S+), "
@@ -98,6 +104,7 @@ def summarize(run, case, c, size, np_, tau_end, transmission, wall):
                                                     log, re.M)]
     ratio = [float(v) for v in re.findall(r"dt/dt_crit = (\S+):", log)]
     a = np.loadtxt(os.path.join(run, "alpha.txt"), ndmin=2)
+    initial = int(a[0, 4])                      # pieces before any break: spheres left without bonds
     a = a[a[:, 0] >= 0.0]                       # the travelling wave (tau >= 0)
     amax = max(float(a[:, 1].max()) if len(a) else 0.0, alpha)   # alpha.txt holds every 100th step
     plateau = float(a[np.argmax(a[:, 1] >= 0.95 * amax), 0]) if amax > 0 else 0.0
@@ -110,11 +117,12 @@ def summarize(run, case, c, size, np_, tau_end, transmission, wall):
             f.write("%d %d %.4f\n" % row)
     lengths = np.array([row[2] for row in frag])
     atoms = np.array([row[1] for row in frag])
-    res = {"case": case, "size": size, "D": mean_diameter(size), "transmission": transmission, "np": np_,
+    res = {"case": case, "size": size, "D": mean_diameter(size), "dt": dt, "transmission": transmission, "np": np_,
            "tau_end": tau_end, "period": c["period"], "A1": c["A1"], "k2_table": c["k2"], "k2": k2, "A2": c["A2"],
            "omega": c["omega"], "L": L, "atoms": loops[-1][1], "bonds_created": created, "bonds_broken": broken,
            "tensile": tensile, "shear": shear, "lost": lost, "alpha": alpha, "alpha_max": amax,
            "tau_95": plateau, "l_seed": l_seed if broken > 0 else None, "fragments": len(frag),
+           "fragments_initial": initial,
            "fragments_multi": int((atoms > 1).sum()),
            # the mean length of the fragment a particle is in, and the median over fragments of 2+ particles
            "fragment_length_per_atom": float((lengths * atoms).sum() / atoms.sum()),
@@ -132,3 +140,52 @@ def write_result(run, res):
 def read_result(run):
     path = os.path.join(run, "result.json")
     return json.load(open(path)) if os.path.exists(path) else None
+
+
+def data_spheres(path):
+    """A data file's box length in x and its spheres as rows (id, x, y, diameter, density)."""
+    text = open(path).read()
+    length = next(float(l.split()[1]) - float(l.split()[0]) for l in text.splitlines() if l.endswith("xlo xhi"))
+    rows = [l.split() for l in text.split("Atoms")[1].split("\n\n")[1].splitlines()]
+    return length, np.array([[float(w[0]), float(w[2]), float(w[3]), float(w[5]), float(w[6])] for w in rows if len(w) >= 7])
+
+
+def bending(run, data, A2, omega, dt, E=6e9, phi=0.82, slices=32):
+    """Elastic bending of a floe under fix wave/ice, frame by frame, against Euler-Bernoulli
+    (sigma_xx = E_eff eta A2 k2^2 cos(k2 x - omega t), eta the depth below the mid-plane):
+    the bending moment M(x) = sum(sigma_i V_i eta_i) per slice (V_i = pi r^2 / phi per unit
+    layer thickness, as the deck's sigma_xx uses) fitted by a cos + b sin of the travelling
+    phase. Returns per frame: tau, the variance the fit explains, its phase offset [rad], the
+    flexural modulus |M| / (A2 k2^2 h^3/12) with h = 1 m, and the modulus of the interior
+    particles (|eta| < 0.25 m) from their own stresses."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    length, atoms = data_spheres(data)
+    k2 = 2 * math.pi / length
+    eta0 = dict(zip(atoms[:, 0].astype(int), atoms[:, 2] - atoms[:, 2].mean()))
+    steps = frames(run)
+    out = []
+    for step in steps:
+        r = vtk.vtkXMLPolyDataReader()
+        r.SetFileName(os.path.join(run, "particles_%d.vtp" % step))
+        r.Update()
+        p = r.GetOutput()
+        x = vtk_to_numpy(p.GetPoints().GetData())[:, 0]
+        pd = p.GetPointData()
+        eta = np.array([eta0[i] for i in vtk_to_numpy(pd.GetArray("id")).astype(int)])
+        s = vtk_to_numpy(pd.GetArray("sxx_E")) * E
+        volume = np.pi * vtk_to_numpy(pd.GetArray("radius")) ** 2 / phi
+        t = (step - steps[0]) * dt
+        edges = np.linspace(0.0, length, slices + 1)
+        where = np.minimum(np.digitize(x % length, edges) - 1, slices - 1)
+        moment = np.bincount(where, weights=s * volume * eta, minlength=slices) / (length / slices)
+        phase = k2 * 0.5 * (edges[1:] + edges[:-1]) - omega * t
+        basis = np.stack([np.cos(phase), np.sin(phase)], axis=1)
+        (a, b), *_ = np.linalg.lstsq(basis, moment, rcond=None)
+        explained = 1.0 - ((moment - basis @ [a, b]) ** 2).sum() / ((moment - moment.mean()) ** 2).sum()
+        inner = np.abs(eta) < 0.25
+        c = eta[inner] * A2 * k2 ** 2 * np.cos(k2 * x[inner] - omega * t)
+        out.append({"tau": 2 * t * omega / (2 * math.pi), "explained": explained, "offset": math.atan2(b, a),
+                    "E_bend": math.hypot(a, b) / (A2 * k2 ** 2 / 12.0), "E_inner": (s[inner] * c).sum() / (c * c).sum()})
+    return out
+
