@@ -115,6 +115,10 @@ def summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
         f.write("# fragments at tau = %.3f (compute ice/fragments): label atoms length[m]\n" % tau)
         for row in frag:
             f.write("%d %d %.4f\n" % row)
+    # crack orientation: a vertical crack cuts bonds whose axis is near horizontal (|n_x| > |n_y|;
+    # half of them for randomly oriented breaks)
+    b = np.loadtxt(os.path.join(run, "breaks.txt"), ndmin=2)
+    horizontal = float((np.abs(b[:, 7]) > np.abs(b[:, 8])).mean()) if len(b) else None
     lengths = np.array([row[2] for row in frag])
     atoms = np.array([row[1] for row in frag])
     res = {"case": case, "size": size, "D": mean_diameter(size), "dt": dt, "transmission": transmission, "np": np_,
@@ -122,7 +126,7 @@ def summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
            "omega": c["omega"], "L": L, "atoms": loops[-1][1], "bonds_created": created, "bonds_broken": broken,
            "tensile": tensile, "shear": shear, "lost": lost, "alpha": alpha, "alpha_max": amax,
            "tau_95": plateau, "l_seed": l_seed if broken > 0 else None, "fragments": len(frag),
-           "fragments_initial": initial,
+           "fragments_initial": initial, "breaks_horizontal_axis": horizontal,
            "fragments_multi": int((atoms > 1).sum()),
            # the mean length of the fragment a particle is in, and the median over fragments of 2+ particles
            "fragment_length_per_atom": float((lengths * atoms).sum() / atoms.sum()),

@@ -122,14 +122,15 @@ void FixCheckTimestepIce::check()
     char str[512];
     snprintf(str, sizeof(str), "check/timestep/ice: dt = %g s, critical dt = %g s (bonds%s), "
              "dt/dt_crit = %.3f%s\n", update->dt, dt_crit, kcn > 0.0 ? " and contacts of touching bonded spheres" : "",
-             ratio, ratio > fraction ? "" : ": stable");
+             ratio, ratio > fraction ? ": too large" : ": stable");
     if (screen) fputs(str, screen);
     if (logfile) fputs(str, logfile);
   }
   if (ratio > fraction) {
     char str[512];
-    snprintf(str, sizeof(str), "Fix check/timestep/ice: time step %g s exceeds %g of the critical "
-             "time step %g s; a safe time step is %g s", update->dt, fraction, dt_crit, fraction * dt_crit);
+    snprintf(str, sizeof(str), "Fix check/timestep/ice: time step %g s is %.3g times the critical "
+             "time step %g s (allowed: fraction %g); a safe time step is %g s", update->dt, ratio, dt_crit,
+             fraction, fraction * dt_crit);
     if (stop) error->all(FLERR, str);
     else error->warning(FLERR, str);
   }

@@ -47,6 +47,7 @@ ice_deck_test(calibration tests/test_calibration.py)
 ice_deck_test(wave_field tests/test_wave_field.py)
 ice_deck_test(wave_bending tests/test_wave_bending.py)
 ice_deck_test(wave_table tests/test_wave_table.py)
+ice_deck_test(stability tests/test_stability.py)
 
 # the ice-wave tool against the seed's Table 1 (h = 1 m, H = 100 m); bad options stop with a message
 add_test(NAME ice_wave_tool COMMAND ${ICE_PYTHON} tests/test_ice_wave_tool.py WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")
