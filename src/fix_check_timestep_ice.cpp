@@ -11,6 +11,7 @@
 
 #include "fix_check_timestep_ice.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -29,6 +30,9 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 using namespace IceBond;
+
+// the largest share of the critical step a stop or warning suggests
+static const double SAFE_FRACTION = 0.8;
 
 FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), fraction(1.0), stop(false), every(0), maxiter(200), bond(NULL),
@@ -128,9 +132,11 @@ void FixCheckTimestepIce::check()
   }
   if (ratio > fraction) {
     char str[512];
+    // the critical step shifts as the packing deforms and bonds break (a wave floe's falls by
+    // about 12 % over its preparation): the suggested step keeps a margin (docs/stability.md)
     snprintf(str, sizeof(str), "Fix check/timestep/ice: time step %g s is %.3g times the critical "
              "time step %g s (allowed: fraction %g); a safe time step is %g s", update->dt, ratio, dt_crit,
-             fraction, fraction * dt_crit);
+             fraction, std::min(fraction, SAFE_FRACTION) * dt_crit);
     if (stop) error->all(FLERR, str);
     else error->warning(FLERR, str);
   }

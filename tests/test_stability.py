@@ -4,7 +4,8 @@
     the safe time step named, or went wrong only after the check had warned);
   - dt = 0.5 and 0.95 dt_crit are stable; dt = 1.2 dt_crit is not, and was warned about;
   - ice 100 times stiffer at the seed's time step is stopped at the start with a safe time step
-    that is a tenth of the seed's (dt_crit ~ E^-1/2), and soft ice (E / 10) is stable."""
+    of 0.8 of its critical one, a tenth of E = 6 GPa's (dt_crit ~ E^-1/2), and soft ice
+    (E / 10) is stable."""
 import os
 import re
 import subprocess
@@ -28,7 +29,7 @@ lmp.check(rows["dt = 1.20 dt_crit"][3] == "unstable", "dt = 1.2 dt_crit: unstabl
 stiff = rows["E x 100, seed dt"]
 safe = re.findall(r"a safe time step is (\S+) s", stiff[6])
 dt_crit = float(re.findall(r": (\S+) s", open(os.path.join(out, "map.txt")).readline())[0])
-lmp.check(stiff[3] == "stopped" and safe and abs(float(safe[0]) / (0.1 * dt_crit) - 1) < 0.05,
-          "E x 100: stopped with a safe time step of %s s, a tenth of E = 6 GPa's %.3g s ('%s')"
+lmp.check(stiff[3] == "stopped" and safe and abs(float(safe[0]) / (0.8 * 0.1 * dt_crit) - 1) < 0.05,
+          "E x 100: stopped with a safe time step of %s s, 0.8 of a tenth of E = 6 GPa's %.3g s ('%s')"
           % (safe[0] if safe else "?", dt_crit, stiff[6]))
 lmp.check(rows["E x 0.1, seed dt"][3] == "stable", "E / 10: stable")
