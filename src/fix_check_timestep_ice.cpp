@@ -24,7 +24,9 @@
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
+#include "neigh_list.h"
 #include "neighbor.h"
+#include "pair.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -125,7 +127,7 @@ void FixCheckTimestepIce::check()
   if (comm->me == 0) {
     char str[512];
     snprintf(str, sizeof(str), "check/timestep/ice: dt = %g s, critical dt = %g s (bonds%s), "
-             "dt/dt_crit = %.3f%s\n", update->dt, dt_crit, kcn > 0.0 ? " and contacts of touching bonded spheres" : "",
+             "dt/dt_crit = %.3f%s\n", update->dt, dt_crit, kcn > 0.0 ? " and contacts of touching spheres" : "",
              ratio, ratio > fraction ? ": too large" : ": stable");
     if (screen) fputs(str, screen);
     if (logfile) fputs(str, logfile);
@@ -197,30 +199,58 @@ void FixCheckTimestepIce::apply_stiffness()
   for (int i = 0; i < nall; i++)
     for (int k = 0; k < 6; k++) y[i][k] = 0.0;
 
+  // the bonds (newton_bond: each once, ghost shares summed by the reverse communication)
   int **bondlist = neighbor->bondlist;
   for (int n = 0; n < neighbor->nbondlist; n++) {
     int a = bondlist[n][0], b = bondlist[n][1];
     if (tag[a] > tag[b]) std::swap(a, b);
-    const Vec xi(x[a][0], x[a][1], x[a][2]), xj(x[b][0], x[b][1], x[b][2]);
-    const double d = (xj - xi).norm();
-    const Vec nn = (xj - xi) / d;
-    const double ci = contact_offset(d, radius[a], radius[b]);
-    const bool touching = d <= radius[a] + radius[b];
-    Vec fi, ti, tj;
-    linear_response(bond->coeffs(bondlist[n][2]), bond->pairing(), Section(radius[a], radius[b]), nn,
-                    ci, d - ci, touching ? kcn : 0.0, touching ? kcs : 0.0,
-                    Vec(u[a][0], u[a][1], u[a][2]), Vec(u[a][3], u[a][4], u[a][5]),
-                    Vec(u[b][0], u[b][1], u[b][2]), Vec(u[b][3], u[b][4], u[b][5]), fi, ti, tj);
-    for (int k = 0; k < 3; k++) {   // K u = - generalized force
-      y[a][k] -= fi[k];
-      y[b][k] += fi[k];
-      y[a][k + 3] -= ti[k];
-      y[b][k + 3] -= tj[k];
+    add_response(bond->coeffs(bondlist[n][2]), a, b, 0.0, 0.0, true);
+  }
+  // the contact springs of every touching pair, bonded or not, from the pair style's list
+  // (contacts that have not closed yet are not seen: docs/stability.md; with newton_pair off a
+  // pair with a ghost is on both ranks, and each adds its own atom's share)
+  NeighList *list = force->pair ? force->pair->list : NULL;
+  if (list && (kcn > 0.0 || kcs > 0.0)) {
+    const Coeffs none = {0.0, 0.0, 0.0, 0.0};
+    for (int ii = 0; ii < list->inum; ii++) {
+      const int i = list->ilist[ii];
+      const int *jlist = list->firstneigh[i];
+      for (int jj = 0; jj < list->numneigh[i]; jj++) {
+        const int j = jlist[jj] & NEIGHMASK;
+        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+        const double r = radius[i] + radius[j];
+        if (dx * dx + dy * dy + dz * dz < r * r) add_response(none, i, j, kcn, kcs, force->newton_pair || j < nlocal);
+      }
     }
   }
   comm_src = y;
   comm->reverse_comm_fix(this);
   scale_by_inverse_root_mass(y, y);
+}
+
+// y += K u for the springs between atoms a and b: a bond's (coefficients c) and contact springs
+// kcn, kcs at the contact point; b's share only if to_b (else its own rank adds it).
+void FixCheckTimestepIce::add_response(const Coeffs &c, int a, int b, double kn_contact, double ks_contact,
+                                       bool to_b)
+{
+  double **x = atom->x;
+  double *radius = atom->radius;
+  const Vec xi(x[a][0], x[a][1], x[a][2]), xj(x[b][0], x[b][1], x[b][2]);
+  const double d = (xj - xi).norm();
+  const Vec nn = (xj - xi) / d;
+  const double ci = contact_offset(d, radius[a], radius[b]);
+  Vec fi, ti, tj;
+  linear_response(c, bond->pairing(), Section(radius[a], radius[b]), nn, ci, d - ci, kn_contact, ks_contact,
+                  Vec(u[a][0], u[a][1], u[a][2]), Vec(u[a][3], u[a][4], u[a][5]), Vec(u[b][0], u[b][1], u[b][2]),
+                  Vec(u[b][3], u[b][4], u[b][5]), fi, ti, tj);
+  for (int k = 0; k < 3; k++) {   // K u = - generalized force
+    y[a][k] -= fi[k];
+    y[a][k + 3] -= ti[k];
+    if (to_b) {
+      y[b][k] += fi[k];
+      y[b][k + 3] -= tj[k];
+    }
+  }
 }
 
 // dst = M^-1/2 src on local atoms: 1/sqrt(m) for the translations, 1/sqrt(2/5 m r^2) for the

@@ -11,6 +11,7 @@ FixStyle(check/timestep/ice,FixCheckTimestepIce)
 #define LMP_FIX_CHECK_TIMESTEP_ICE_H
 
 #include "fix.h"
+#include "ice_bond_kernel.h"
 
 namespace LAMMPS_NS {
 
@@ -44,6 +45,7 @@ class FixCheckTimestepIce : public Fix {
   void check();
   double estimate();
   void apply_stiffness();
+  void add_response(const IceBond::Coeffs &c, int a, int b, double kn_contact, double ks_contact, bool to_b);
   void scale_by_inverse_root_mass(double **src, double **dst);
 };
 
