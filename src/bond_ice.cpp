@@ -228,7 +228,7 @@ void BondIce::compute(int eflag, int vflag)
 
 // Bond n of the neighbor list: i = the atom with the lower ID (a), j the other (b), their
 // kinematics and the bond's history, so results do not depend on which atom stores the bond.
-inline void BondIce::pair_state(int n, int &a, int &b, Kinematics &p, History &h)
+void BondIce::pair_state(int n, int &a, int &b, Kinematics &p, History &h)
 {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius;
