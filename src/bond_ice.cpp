@@ -11,6 +11,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_ice_bond_history.h"
+#include "ice_args.h"
 #include "force.h"
 #include "memory.h"
 #include "modify.h"
@@ -50,11 +51,7 @@ void BondIce::allocate()
 void BondIce::settings(int narg, char **arg)
 {
   for (int iarg = 0; iarg < narg; iarg += 2) {
-    if (iarg + 1 >= narg) {
-      std::string msg = std::string("Illegal bond_style ice command: keyword '") + arg[iarg] +
-                        "' needs a value";
-      error->all(FLERR, msg.c_str());
-    }
+    ice_need_value(error, "bond_style ice", iarg, narg, arg);
     const char *key = arg[iarg], *val = arg[iarg + 1];
     if (strcmp(key, "moments") == 0) {
       if (strcmp(val, "seed") == 0) pairing_ = SEED;
@@ -74,9 +71,7 @@ void BondIce::settings(int narg, char **arg)
       seed_ = force->inumeric(FLERR, val);
       if (seed_ <= 0) error->all(FLERR, "Illegal bond_style ice command: 'seed' must be a positive integer");
     } else {
-      std::string msg = std::string("Illegal bond_style ice command: unknown keyword '") + key +
-                        "' (allowed: moments, quasi2d, breakage, seed)";
-      error->all(FLERR, msg.c_str());
+      ice_unknown_keyword(error, "bond_style ice", key, "moments, quasi2d, breakage, seed");
     }
   }
 }

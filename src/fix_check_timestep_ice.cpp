@@ -15,13 +15,13 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <string>
 #include "atom.h"
 #include "bond_ice.h"
 #include "comm.h"
 #include "error.h"
 #include "fix_property_global.h"
 #include "force.h"
+#include "ice_args.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -42,10 +42,7 @@ FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
 {
   for (int iarg = 3; iarg < narg; iarg += 2) {
     const char *key = arg[iarg];
-    if (iarg + 1 >= narg) {
-      std::string msg = std::string("Illegal fix check/timestep/ice command: '") + key + "' needs a value";
-      error->all(FLERR, msg.c_str());
-    }
+    ice_need_value(error, "fix check/timestep/ice", iarg, narg, arg);
     if (strcmp(key, "fraction") == 0) {
       fraction = force->numeric(FLERR, arg[iarg + 1]);
       if (fraction <= 0.0 || fraction > 1.0)
@@ -68,9 +65,7 @@ FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Illegal fix check/timestep/ice command: contact stiffnesses must be >= 0");
       iarg++;
     } else {
-      std::string msg = std::string("Illegal fix check/timestep/ice command: unknown keyword '") + key +
-                        "' (allowed: fraction, action, every, contact, iterations)";
-      error->all(FLERR, msg.c_str());
+      ice_unknown_keyword(error, "fix check/timestep/ice", key, "fraction, action, every, contact, iterations");
     }
   }
   vector_flag = 1;

@@ -16,11 +16,11 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
-#include <string>
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "ice_args.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -35,19 +35,14 @@ FixWaveIce::FixWaveIce(LAMMPS *lmp, int narg, char **arg) :
   omega = force->numeric(FLERR, arg[5]);
   if (k <= 0.0 || omega <= 0.0) error->all(FLERR, "Illegal fix wave/ice command: k2 and omega must be > 0");
   for (int iarg = 6; iarg < narg; iarg += 2) {
-    if (iarg + 1 >= narg) {
-      std::string msg = std::string("Illegal fix wave/ice command: '") + arg[iarg] + "' needs a value";
-      error->all(FLERR, msg.c_str());
-    }
+    ice_need_value(error, "fix wave/ice", iarg, narg, arg);
     if (strcmp(arg[iarg], "ramp") == 0) {
       ramp = force->numeric(FLERR, arg[iarg + 1]);
       if (ramp < 0.0) error->all(FLERR, "Illegal fix wave/ice command: 'ramp' must be >= 0");
     } else if (strcmp(arg[iarg], "phase") == 0) {
       phase0 = force->numeric(FLERR, arg[iarg + 1]);
     } else {
-      std::string msg = std::string("Illegal fix wave/ice command: unknown keyword '") + arg[iarg] +
-                        "' (allowed: ramp, phase)";
-      error->all(FLERR, msg.c_str());
+      ice_unknown_keyword(error, "fix wave/ice", arg[iarg], "ramp, phase");
     }
   }
   restart_global = 1;

@@ -57,12 +57,16 @@ CASES = [
     ("compute nb all ice/bonds", "fix b all ice/breaks", "expected 'fix ID group ice/breaks file NAME'"),
     ("compute nb all ice/bonds", "fix c all check/timestep/ice fraction 2", "'fraction' must lie in (0, 1]"),
     ("compute nb all ice/bonds", "fix c all check/timestep/ice action panic", "'action' must be 'warn' or 'error'"),
+    ("compute nb all ice/bonds", "fix c all check/timestep/ice every", "keyword 'every' needs a value"),
+    ("compute nb all ice/bonds", "fix c all check/timestep/ice speed 2",
+     "unknown keyword 'speed' (allowed: fraction, action, every, contact, iterations)"),
     ("compute nb all ice/bonds", "dump d all ice/bond/vtk 10 out/bonds.vtp", "the file name must end in .pvd"),
     ("compute nb all ice/bonds", "fix p all ice/2d now", "it takes no arguments"),
     ("compute nb all ice/bonds", "fix w all wave/ice 1.0 0.06", "expected 'fix ID group wave/ice A2 k2 omega"),
     ("compute nb all ice/bonds", "fix w all wave/ice 1.0 -0.06 1.0", "k2 and omega must be > 0"),
     ("compute nb all ice/bonds", "fix w all wave/ice 1.0 0.06 1.0 ramp -1", "'ramp' must be >= 0"),
     ("compute nb all ice/bonds", "fix w all wave/ice 1.0 0.06 1.0 tide 2", "unknown keyword 'tide' (allowed: ramp, phase)"),
+    ("compute nb all ice/bonds", "fix w all wave/ice 1.0 0.06 1.0 ramp", "keyword 'ramp' needs a value"),
 ]
 
 
