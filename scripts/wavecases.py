@@ -46,18 +46,28 @@ def mean_diameter(size):
     return 0.5 * sum(diameters(size))
 
 
+def make_packing(path, width, height, dmin, dmax, seed, quiet=False):
+    """A quasi-2D packing from scripts/make-packing at path, made only if it is not there yet."""
+    if not os.path.exists(path):
+        os.makedirs(os.path.dirname(path), exist_ok=True)
+        subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make-packing"), "--width", repr(width),
+                        "--height", repr(height), "--dmin", repr(dmin), "--dmax", repr(dmax), "--seed", str(seed),
+                        "-o", path], check=True, stdout=subprocess.DEVNULL if quiet else None)
+    return path
+
+
 def floe(c, size, seed, quiet=False):
     """The floe of a case (h = 1 m, L = 2 pi/k2, periodic in x), made by scripts/make-packing the
     first time; floes are shared by the cases of equal k2."""
     d = diameters(size)
     path = os.path.join(ROOT, "out", "wave", "floe_k%g_%s_s%d.data" % (c["k2"], size, seed))
-    if not os.path.exists(path):
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make-packing"), "--width",
-                        repr(2 * math.pi / c["k2"]), "--height", "1.0", "--dmin", str(d[0]), "--dmax", str(d[1]),
-                        "--seed", str(seed), "-o", path], check=True,
-                       stdout=subprocess.DEVNULL if quiet else None)
-    return path
+    return make_packing(path, 2 * math.pi / c["k2"], 1.0, d[0], d[1], seed, quiet)
+
+
+def launcher(np_):
+    """The command prefix and environment that run the engine on np_ ranks (as root too)."""
+    prefix = [] if np_ == 1 else ["mpirun", "--oversubscribe", "-np", str(np_)]
+    return prefix, dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
 def run_dir(case, size, transmission="seed", root=None, dt_factor=1.0):

@@ -39,15 +39,6 @@ def make_packing(path, width, height, seed):
     return path
 
 
-def data_length(path):
-    """The x length (xhi - xlo) of a data file's box."""
-    for line in open(path):
-        if line.rstrip().endswith("xlo xhi"):
-            lo, hi = (float(w) for w in line.split()[:2])
-            return hi - lo
-    sys.exit("%s: no 'xlo xhi' line" % path)
-
-
 def data_atoms(path):
     """The Atoms section of a data file as rows of numbers (id type x y z diameter density mol)."""
     lines = open(path).read().split("Atoms")[1].splitlines()

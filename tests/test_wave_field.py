@@ -7,16 +7,20 @@ within 1 % of A2 (after the preparation to A2 cos(k2 x)), and no bond breaks; th
 integrator."""
 import math
 import os
+import sys
 import numpy as np
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 import lmp
 
+sys.path.insert(0, os.path.join(lmp.ROOT, "scripts"))
+import wavecases   # noqa: E402
+
 A2, K2, OMEGA, DT = 0.001, 1.2, 10.0, 1.24e-5
 OUT = os.path.join(lmp.ROOT, "out", "test_wave_field")
 os.makedirs(OUT, exist_ok=True)
 spec = lmp.make_packing(os.path.join(OUT, "floe.data"), 2 * math.pi / K2, 1.0, 4)
-K2 = 2 * math.pi / lmp.data_length(spec)   # the deck's: one wavelength over the floe
+K2 = 2 * math.pi / wavecases.data_spheres(spec)[0]   # the deck's: one wavelength over the floe
 atoms = np.array(lmp.data_atoms(spec))
 y0 = dict(zip(atoms[:, 0].astype(int), atoms[:, 3]))
 
