@@ -127,7 +127,8 @@ def summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
             f.write("%d %d %.4f\n" % row)
     # crack orientation: a vertical crack cuts bonds whose axis is near horizontal (|n_x| > |n_y|;
     # half of them for randomly oriented breaks)
-    b = np.loadtxt(os.path.join(run, "breaks.txt"), ndmin=2)
+    rows = [l for l in open(os.path.join(run, "breaks.txt")) if l.strip() and not l.startswith("#")]
+    b = np.loadtxt(rows, ndmin=2) if rows else np.empty((0, 13))
     horizontal = float((np.abs(b[:, 7]) > np.abs(b[:, 8])).mean()) if len(b) else None
     lengths = np.array([row[2] for row in frag])
     atoms = np.array([row[1] for row in frag])
