@@ -6,7 +6,9 @@
    M^-1/2 K M^-1/2: K the stiffness of all intact bonds (normal, shear at the contact point,
    bending, twisting; IceBond::linear_response) plus the contact springs Kn, Ks of bonded pairs
    that touch, M the masses and moments of inertia (2/5 m r^2). The eigenvalue is found by
-   power iteration over the bond network, on any number of ranks. Reported at setup (and every
+   power iteration over the bond network, on any number of ranks. A sphere without bonds
+   (a rattler) is free to close a contact it does not touch yet: each one's stiffest contact
+   within the neighbor skin gives a second bound, the two-body oscillation of that spring. Reported at setup (and every
    N steps): dt, dt_crit, dt/dt_crit; global vector [dt_crit, dt/dt_crit]. */
 
 #include "fix_check_timestep_ice.h"
@@ -117,13 +119,17 @@ void FixCheckTimestepIce::end_of_step()
 void FixCheckTimestepIce::check()
 {
   lambda = estimate();
-  dt_crit = lambda > 0.0 ? 2.0 / std::sqrt(lambda) : 0.0;
+  const double lambda_free = estimate_unbonded();
+  const bool free_binds = lambda_free > lambda;
+  const double lam = free_binds ? lambda_free : lambda;
+  dt_crit = lam > 0.0 ? 2.0 / std::sqrt(lam) : 0.0;
   const double ratio = dt_crit > 0.0 ? update->dt / dt_crit : 0.0;
+  const char *cause = free_binds ? "the stiffest contact an unbonded sphere can close within the neighbor skin"
+                      : (kcn > 0.0 ? "bonds and contacts of touching spheres" : "bonds");
   if (comm->me == 0) {
     char str[512];
-    snprintf(str, sizeof(str), "check/timestep/ice: dt = %g s, critical dt = %g s (bonds%s), "
-             "dt/dt_crit = %.3f%s\n", update->dt, dt_crit, kcn > 0.0 ? " and contacts of touching spheres" : "",
-             ratio, ratio > fraction ? ": too large" : ": stable");
+    snprintf(str, sizeof(str), "check/timestep/ice: dt = %g s, critical dt = %g s (%s), "
+             "dt/dt_crit = %.3f%s\n", update->dt, dt_crit, cause, ratio, ratio > fraction ? ": too large" : ": stable");
     if (screen) fputs(str, screen);
     if (logfile) fputs(str, logfile);
   }
@@ -132,8 +138,8 @@ void FixCheckTimestepIce::check()
     // the critical step shifts as the packing deforms and bonds break (a wave floe's falls by
     // about 12 % over its preparation): the suggested step keeps a margin (docs/stability.md)
     snprintf(str, sizeof(str), "Fix check/timestep/ice: time step %g s is %.3g times the critical "
-             "time step %g s (allowed: fraction %g); a safe time step is %g s", update->dt, ratio, dt_crit,
-             fraction, std::min(fraction, SAFE_FRACTION) * dt_crit);
+             "time step %g s of %s (allowed: fraction %g); a safe time step is %g s", update->dt, ratio, dt_crit,
+             cause, fraction, std::min(fraction, SAFE_FRACTION) * dt_crit);
     if (stop) error->all(FLERR, str);
     else error->warning(FLERR, str);
   }
@@ -180,6 +186,55 @@ double FixCheckTimestepIce::estimate()
     if (it > 10 && std::fabs(lam - prev) < 1e-6 * lam) break;
   }
   return lam;
+}
+
+// unbonded[i] for local and ghost atoms: no intact bond, stored on it or on a partner (counts
+// of the bond list summed onto the owners by the reverse communication, then sent to the ghosts)
+void FixCheckTimestepIce::find_unbonded()
+{
+  const int nall = atom->nlocal + atom->nghost;
+  for (int i = 0; i < nall; i++)
+    for (int k = 0; k < 6; k++) y[i][k] = 0.0;
+  int **bondlist = neighbor->bondlist;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    y[bondlist[n][0]][0] += 1.0;
+    y[bondlist[n][1]][0] += 1.0;
+  }
+  comm_src = y;
+  comm->reverse_comm_fix(this);
+  comm->forward_comm_fix(this);
+  unbonded.resize(nall);
+  for (int i = 0; i < nall; i++) unbonded[i] = y[i][0] == 0.0;
+}
+
+// Largest omega^2 of an unbonded sphere on one contact spring to a neighbor within the skin,
+// touching or not: the two-body eigenvalue k (1/m_i + r_i^2/I_i + 1/m_j + r_j^2/I_j) of the shear
+// spring at the contact point (r^2/I = 2.5/m) or k (1/m_i + 1/m_j) of the normal one. Every pair
+// of a local atom is in this rank's list (newton_pair off, as pair gran with history requires).
+double FixCheckTimestepIce::estimate_unbonded()
+{
+  NeighList *list = force->pair ? force->pair->list : NULL;
+  if (!list || (kcn <= 0.0 && kcs <= 0.0)) return 0.0;
+  find_unbonded();
+  const int nlocal = atom->nlocal;
+  double **x = atom->x;
+  double *radius = atom->radius, *rmass = atom->rmass;
+  const double skin = neighbor->skin, k = std::max(kcn, 3.5 * kcs);
+  double lam = 0.0;
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      if (!unbonded[i] && !(unbonded[j] && j < nlocal)) continue;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double reach = radius[i] + radius[j] + skin;
+      if (dx * dx + dy * dy + dz * dz < reach * reach) lam = std::max(lam, k * (1.0 / rmass[i] + 1.0 / rmass[j]));
+    }
+  }
+  double all = 0.0;
+  MPI_Allreduce(&lam, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  return all;
 }
 
 void FixCheckTimestepIce::apply_stiffness()

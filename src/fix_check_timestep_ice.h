@@ -11,6 +11,7 @@ FixStyle(check/timestep/ice,FixCheckTimestepIce)
 #define LMP_FIX_CHECK_TIMESTEP_ICE_H
 
 #include "fix.h"
+#include <vector>
 #include "ice_bond_kernel.h"
 
 namespace LAMMPS_NS {
@@ -41,9 +42,12 @@ class FixCheckTimestepIce : public Fix {
   int nmax;
   double **s, **u, **y;   // per-atom 6-vectors: iterate M^1/2 u, displacement u, M^-1/2 K u
   double **comm_src;   // the array being communicated
+  std::vector<char> unbonded;   // local and ghost atoms without an intact bond (rattlers)
 
   void check();
   double estimate();
+  void find_unbonded();
+  double estimate_unbonded();
   void apply_stiffness();
   void add_response(const IceBond::Coeffs &c, int a, int b, double kn_contact, double ks_contact, bool to_b);
   void scale_by_inverse_root_mass(double **src, double **dst);

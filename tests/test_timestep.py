@@ -4,7 +4,12 @@ the predicted critical time step separates stable from unstable runs. At 0.97 dt
 energy stays within 2 % over 20,000 steps; at 1.05 dt_crit it grows more than tenfold. With
 'action error' a time step above the limit stops the run with a message naming a safe step.
 The seed's 1.24e-5 s is reported stable for the seed's parameters; 2 ranks give the same
-dt_crit."""
+dt_crit. An unbonded sphere (a rattler, 0.03 m) half the neighbor skin from the plate sets the
+limit by the two-body oscillation of the stiffest contact spring it can close, 2/sqrt(k (1/m1 +
+1/m2)) with k = max(K^n, 3.5 K^s) (the shear spring also turns both spheres, r^2/I = 2.5/m), on 1
+and 2 ranks; thrown at the plate, it bounces off with the energy kept at 0.95 of that step and
+gains energy at 1.1 of it."""
+import math
 import re
 import lmp
 
@@ -30,8 +35,8 @@ dt2 = float(PAT.search(text).group(1))
 lmp.check(abs(dt2 - dt_crit) < 1e-4 * dt_crit, "the same dt_crit on 2 ranks (%.6g vs %.6g s)" % (dt2, dt_crit))
 
 
-def energy_growth(dt):
-    rc, text = run(steps=20000, dt=dt, thevery=1000)
+def energy_growth(dt, **v):
+    rc, text = run(steps=20000, dt=dt, thevery=1000, **v)
     e = [r["etot"] for r in lmp.thermo(text)]
     return max(e) / e[0]
 
@@ -43,3 +48,19 @@ lmp.check(g > 10, "at 1.05 dt_crit the run is unstable (energy x%.3g)" % g)
 
 rc, text = run(steps=10, dt=1.05 * dt_crit, dtaction="error")
 lmp.check(rc != 0 and "a safe time step is" in text, "action error stops the run and names a safe time step")
+
+# a rattler: the analytic two-body bound, from the seed's material (input/common/seed_ice.in)
+E, D, rho, d_r = 6.0e9, 0.1, 922.5, 0.03
+k = max(E * D, 3.5 * E * D / 2.5)
+mass = lambda d: rho * math.pi / 6.0 * d ** 3
+dt_r = 2.0 / math.sqrt(k * (1.0 / mass(d_r) + 1.0 / mass(D)))
+for np_ in (1, 2):
+    rc, text = run(np=np_, steps=10, rattler=d_r)
+    m = PAT.search(text)
+    lmp.check(rc == 0 and m and abs(float(m.group(1)) / dt_r - 1) < 1e-6 and "unbonded sphere" in text,
+              "rattler on %d rank(s): dt_crit %s s = 2/sqrt(k (1/m1 + 1/m2)) = %.6g s, named as the cause"
+              % (np_, m.group(1) if m else "?", dt_r))
+g = energy_growth(0.95 * dt_r, rattler=d_r)
+lmp.check(g < 1.05, "the rattler's bounce at 0.95 of its bound keeps the energy (max/initial %.4f)" % g)
+g = energy_growth(1.1 * dt_r, rattler=d_r)
+lmp.check(g > 1.5, "at 1.1 of its bound the bounce gains energy (x%.3g)" % g)
