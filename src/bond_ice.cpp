@@ -22,6 +22,10 @@ using namespace LAMMPS_NS;
 using namespace IceBond;
 
 static const char HISTORY_ID[] = "ICE_BOND_HISTORY";
+// bonds ahead whose history slot and partner atom the force loop asks the cache for: the slots
+// lie 1 kB apart in the atoms' rows and the partners are scattered, which hardware prefetch
+// does not follow
+static const int PREFETCH = 8;
 
 BondIce::BondIce(LAMMPS *lmp) :
   Bond(lmp), pairing_(SEED), quasi2d_(false), breakable_(true), seed_(12345), hist_(NULL),
@@ -261,7 +265,19 @@ void BondIce::compute_bonds()
   Kinematics p;
   History h;
   Result r;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega;
   for (int n = 0; n < nbondlist; n++) {
+    if (n + PREFETCH < nbondlist) {   // the history slot and the partner of a bond ahead
+      const int *ahead = bondlist[n + PREFETCH];
+      const double *slot = hist_->slot(ahead[0], slot_[n + PREFETCH]);
+      __builtin_prefetch(slot, 1);
+      __builtin_prefetch(slot + NHISTORY - 1, 1);
+      __builtin_prefetch(x[ahead[1]]);
+      __builtin_prefetch(v[ahead[1]]);
+      __builtin_prefetch(omega[ahead[1]]);
+      __builtin_prefetch(f[ahead[1]], 1);
+      __builtin_prefetch(torque[ahead[1]], 1);
+    }
     pair_state(n, a, b, p, h);
     step<Twist, Breakable>(coeffs_[bondlist[n][2]], pairing_, p, dt, h, r);
 
