@@ -46,22 +46,29 @@ def mean_diameter(size):
     return 0.5 * sum(diameters(size))
 
 
-def make_packing(path, width, height, dmin, dmax, seed, quiet=False):
-    """A quasi-2D packing from scripts/make-packing at path, made only if it is not there yet."""
+def make_packing(path, width, height, dmin, dmax, seed, quiet=False, layers=1):
+    """A packing from scripts/make-packing at path (quasi-2D, or a 3D slab of `layers` mean
+    diameters in z), made only if it is not there yet."""
     if not os.path.exists(path):
         os.makedirs(os.path.dirname(path), exist_ok=True)
         subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make-packing"), "--width", repr(width),
-                        "--height", repr(height), "--dmin", repr(dmin), "--dmax", repr(dmax), "--seed", str(seed),
-                        "-o", path], check=True, stdout=subprocess.DEVNULL if quiet else None)
+                        "--height", repr(height), "--layers", str(layers), "--dmin", repr(dmin), "--dmax", repr(dmax),
+                        "--seed", str(seed), "-o", path], check=True, stdout=subprocess.DEVNULL if quiet else None)
     return path
 
 
-def floe(c, size, seed, quiet=False):
-    """The floe of a case (h = 1 m, L = 2 pi/k2, periodic in x), made by scripts/make-packing the
-    first time; floes are shared by the cases of equal k2."""
+def layered(size, layers):
+    """The name of a size with its layers: 'fine', or 'fine_l8' for a 3D slab 8 diameters wide."""
+    return size if layers == 1 else "%s_l%d" % (size, layers)
+
+
+def floe(c, size, seed, quiet=False, layers=1):
+    """The floe of a case (h = 1 m, L = 2 pi/k2, periodic in x; layers > 1: a 3D slab, periodic
+    in z too), made by scripts/make-packing the first time; floes are shared by the cases of
+    equal k2."""
     d = diameters(size)
-    path = os.path.join(ROOT, "out", "wave", "floe_k%g_%s_s%d.data" % (c["k2"], size, seed))
-    return make_packing(path, 2 * math.pi / c["k2"], 1.0, d[0], d[1], seed, quiet)
+    path = os.path.join(ROOT, "out", "wave", "floe_k%g_%s_s%d.data" % (c["k2"], layered(size, layers), seed))
+    return make_packing(path, 2 * math.pi / c["k2"], 1.0, d[0], d[1], seed, quiet, layers)
 
 
 def launcher(np_):
@@ -117,7 +124,7 @@ def summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
     initial = int(a[0, 4])                      # pieces before any break: spheres left without bonds
     a = a[a[:, 0] >= 0.0]                       # the travelling wave (tau >= 0)
     amax = max(float(a[:, 1].max()) if len(a) else 0.0, alpha)   # alpha.txt holds every 100th step
-    plateau = float(a[np.argmax(a[:, 1] >= 0.95 * amax), 0]) if amax > 0 else 0.0
+    plateau = float(a[np.argmax(a[:, 1] >= 0.95 * amax), 0]) if amax > 0 and len(a) else 0.0
     L, k2 = (float(v) for v in re.findall(r"^wave: floe length L = (\S+) m, k2 = 2 pi/L = (\S+) 1/m", log, re.M)[-1])
     steps = frames(run)
     frag = fragment_table(os.path.join(run, "particles_%d.vtp" % steps[-1]), L)

@@ -32,10 +32,12 @@ def run(deck, variables=None, np=1, logfile=None, check=True, timeout=600):
     return p.returncode, p.stdout
 
 
-def make_packing(path, width, height, seed):
-    """A packing from scripts/make-packing (a quasi-2D layer, the seed's diameters) at path."""
+def make_packing(path, width, height, seed, layers=1):
+    """A packing from scripts/make-packing (the seed's diameters) at path: a quasi-2D layer, or
+    a 3D slab of `layers` mean diameters in z."""
     subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make-packing"), "--width", repr(width),
-                    "--height", repr(height), "--seed", str(seed), "-o", path], check=True, stdout=subprocess.PIPE)
+                    "--height", repr(height), "--layers", str(layers), "--seed", str(seed), "-o", path],
+                   check=True, stdout=subprocess.PIPE)
     return path
 
 

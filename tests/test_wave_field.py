@@ -4,7 +4,8 @@ k2 = 1.2 1/m, 1 m thick, A2 = 1 mm, omega = 10 1/s): at the VTK frames tau = 0, 
 particle's vertical displacement from the packing equals the imposed A2 cos(k2 x - omega t)
 within 1 % of A2 (after the preparation to A2 cos(k2 x)), and no bond breaks; the run on
 2 ranks gives the same displacements, and so does the deck with fix wave/ice placed after the
-integrator."""
+integrator. The same holds for a 3D slab three diameters wide (-var dim 3, periodic in z), where
+no particle leaves the slab."""
 import math
 import os
 import sys
@@ -25,10 +26,10 @@ atoms = np.array(lmp.data_atoms(spec))
 y0 = dict(zip(atoms[:, 0].astype(int), atoms[:, 3]))
 
 
-def frames(np_, deck="input/wave/wave.in", name=""):
+def frames(np_, deck="input/wave/wave.in", name="", specimen=spec, dim=2):
     out = os.path.join(OUT, "np%d%s" % (np_, name))
-    _, text = lmp.run(deck, {"specimen": spec, "omega": OMEGA, "A2": A2,
-                                             "ramp": 0.05, "tau_end": 1.0, "out": out}, np=np_)
+    _, text = lmp.run(deck, {"specimen": specimen, "omega": OMEGA, "A2": A2, "dim": dim,
+                             "ramp": 0.05, "tau_end": 1.0, "out": out}, np=np_)
     steps = sorted(int(f[10:-4]) for f in os.listdir(out) if f.startswith("particles_") and f[10].isdigit())
     res = []
     for step in steps:
@@ -41,14 +42,19 @@ def frames(np_, deck="input/wave/wave.in", name=""):
     return res, lmp.thermo(text)
 
 
+def follows_the_wave(f, rows, y0, k2, what):
+    nramp = f[0][0]
+    lmp.check(len(f) == 3 and rows[-1]["nb[2]"] == 0, "%s: three frames (tau = 0, 0.5, 1), elastic: no bond broke" % what)
+    for step, ids, p in f:
+        t = (step - nramp) * DT
+        uy = p[:, 1] - np.array([y0[i] for i in ids])
+        err = np.abs(uy - A2 * np.cos(k2 * p[:, 0] - OMEGA * t)).max() / A2
+        lmp.check(err < 0.01, "%s, tau = %.2f: y displacement = A2 cos(k2 x - omega t) within %.2e A2"
+                  % (what, 2 * t * OMEGA / (2 * math.pi), err))
+
+
 f1, rows = frames(1)
-nramp = f1[0][0]
-lmp.check(len(f1) == 3 and rows[-1]["nb[2]"] == 0, "three frames (tau = 0, 0.5, 1), elastic: no bond broke")
-for step, ids, p in f1:
-    t = (step - nramp) * DT
-    uy = p[:, 1] - np.array([y0[i] for i in ids])
-    err = np.abs(uy - A2 * np.cos(K2 * p[:, 0] - OMEGA * t)).max() / A2
-    lmp.check(err < 0.01, "tau = %.2f: y displacement = A2 cos(k2 x - omega t) within %.2e A2" % (2 * t * OMEGA / (2 * math.pi), err))
+follows_the_wave(f1, rows, y0, K2, "layer")
 f2, _ = frames(2)
 same = all(np.allclose(a[2][np.argsort(a[1])], b[2][np.argsort(b[1])], atol=1e-9) for a, b in zip(f1, f2))
 lmp.check(len(f2) == len(f1) and same, "the same displacements on 2 ranks")
@@ -63,3 +69,11 @@ open(after, "w").write("\n".join(lines) + "\n")
 f3, _ = frames(1, after, "_after")
 same = all(np.allclose(a[2][np.argsort(a[1])], b[2][np.argsort(b[1])], atol=1e-12) for a, b in zip(f1, f3))
 lmp.check(len(f3) == len(f1) and same, "the same displacements with fix wave/ice after the integrator")
+
+# a 3D slab, three mean diameters wide in z (periodic)
+slab = lmp.make_packing(os.path.join(OUT, "slab.data"), 2 * math.pi / 1.2, 1.0, 4, layers=3)
+atoms3 = np.array(lmp.data_atoms(slab))
+f4, rows4 = frames(1, name="_3d", specimen=slab, dim=3)
+follows_the_wave(f4, rows4, dict(zip(atoms3[:, 0].astype(int), atoms3[:, 3])),
+                 2 * math.pi / wavecases.data_spheres(slab)[0], "3D slab")
+lmp.check(all(len(ids) == len(atoms3) for _, ids, _ in f4), "3D slab: all %d spheres in every frame" % len(atoms3))
