@@ -67,6 +67,9 @@ CASES = [
     ("compute nb all ice/bonds", "fix w all wave/ice 1.0 0.06 1.0 ramp -1", "'ramp' must be >= 0"),
     ("compute nb all ice/bonds", "fix w all wave/ice 1.0 0.06 1.0 tide 2", "unknown keyword 'tide' (allowed: ramp, phase)"),
     ("compute nb all ice/bonds", "fix w all wave/ice 1.0 0.06 1.0 ramp", "keyword 'ramp' needs a value"),
+    # an error on one rank (Error::one) reaches the piped output before the abort (patches/0003)
+    ("include input/common/seed_ice.in", "include input/common/no_such_file.in",
+     "Cannot open input script input/common/no_such_file.in"),
 ]
 
 
