@@ -4,12 +4,13 @@
                                    [contact Kn Ks] [iterations N]
    Velocity Verlet is stable while dt < 2 / omega_max, omega_max^2 the largest eigenvalue of
    M^-1/2 K M^-1/2: K the stiffness of all intact bonds (normal, shear at the contact point,
-   bending, twisting; IceBond::linear_response) plus the contact springs Kn, Ks of bonded pairs
-   that touch, M the masses and moments of inertia (2/5 m r^2). The eigenvalue is found by
-   power iteration over the bond network, on any number of ranks. A sphere without bonds
-   (a rattler) is free to close a contact it does not touch yet: each one's stiffest contact
-   within the neighbor skin gives a second bound, the two-body oscillation of that spring. Reported at setup (and every
-   N steps): dt, dt_crit, dt/dt_crit; global vector [dt_crit, dt/dt_crit]. */
+   bending, twisting; IceBond::linear_response) plus the contact springs Kn, Ks of every pair
+   that touches, bonded or not, M the masses and moments of inertia (2/5 m r^2). The eigenvalue
+   is found by power iteration over the bond network, on any number of ranks. A sphere without
+   bonds (a rattler) is free to close a contact it does not touch yet: each one's stiffest
+   contact within the neighbor skin gives a second bound, the two-body oscillation of that
+   spring. Reported at setup (and every N steps): dt, dt_crit, dt/dt_crit; global vector
+   [dt_crit, dt/dt_crit]. */
 
 #include "fix_check_timestep_ice.h"
 
@@ -37,6 +38,23 @@ using namespace IceBond;
 
 // the largest share of the critical step a stop or warning suggests
 static const double SAFE_FRACTION = 0.8;
+
+// f(i, j) for every pair of the pair style's neighbor list whose centres are closer than
+// r_i + r_j + gap
+template <class F>
+static void for_pairs_within(const NeighList *list, double **x, const double *radius, double gap, F f)
+{
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    for (int jj = 0; jj < list->numneigh[i]; jj++) {
+      const int j = jlist[jj] & NEIGHMASK;
+      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
+      const double reach = radius[i] + radius[j] + gap;
+      if (dx * dx + dy * dy + dz * dz < reach * reach) f(i, j);
+    }
+  }
+}
 
 FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), fraction(1.0), stop(false), every(0), maxiter(200), bond(NULL),
@@ -217,21 +235,12 @@ double FixCheckTimestepIce::estimate_unbonded()
   if (!list || (kcn <= 0.0 && kcs <= 0.0)) return 0.0;
   find_unbonded();
   const int nlocal = atom->nlocal;
-  double **x = atom->x;
-  double *radius = atom->radius, *rmass = atom->rmass;
-  const double skin = neighbor->skin, k = std::max(kcn, 3.5 * kcs);
+  const double *rmass = atom->rmass;
+  const double k = std::max(kcn, 3.5 * kcs);
   double lam = 0.0;
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      if (!unbonded[i] && !(unbonded[j] && j < nlocal)) continue;
-      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-      const double reach = radius[i] + radius[j] + skin;
-      if (dx * dx + dy * dy + dz * dz < reach * reach) lam = std::max(lam, k * (1.0 / rmass[i] + 1.0 / rmass[j]));
-    }
-  }
+  for_pairs_within(list, atom->x, atom->radius, neighbor->skin, [&](int i, int j) {
+    if (unbonded[i] || (unbonded[j] && j < nlocal)) lam = std::max(lam, k * (1.0 / rmass[i] + 1.0 / rmass[j]));
+  });
   double all = 0.0;
   MPI_Allreduce(&lam, &all, 1, MPI_DOUBLE, MPI_MAX, world);
   return all;
@@ -257,21 +266,14 @@ void FixCheckTimestepIce::apply_stiffness()
     add_response(bond->coeffs(bondlist[n][2]), a, b, 0.0, 0.0, true);
   }
   // the contact springs of every touching pair, bonded or not, from the pair style's list
-  // (contacts that have not closed yet are not seen: docs/stability.md; with newton_pair off a
-  // pair with a ghost is on both ranks, and each adds its own atom's share)
+  // (contacts that have not closed yet: estimate_unbonded(); with newton_pair off a pair with a
+  // ghost is on both ranks, and each adds its own atom's share)
   NeighList *list = force->pair ? force->pair->list : NULL;
   if (list && (kcn > 0.0 || kcs > 0.0)) {
     const Coeffs none = {0.0, 0.0, 0.0, 0.0};
-    for (int ii = 0; ii < list->inum; ii++) {
-      const int i = list->ilist[ii];
-      const int *jlist = list->firstneigh[i];
-      for (int jj = 0; jj < list->numneigh[i]; jj++) {
-        const int j = jlist[jj] & NEIGHMASK;
-        const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-        const double r = radius[i] + radius[j];
-        if (dx * dx + dy * dy + dz * dz < r * r) add_response(none, i, j, kcn, kcs, force->newton_pair || j < nlocal);
-      }
-    }
+    for_pairs_within(list, x, radius, 0.0, [&](int i, int j) {
+      add_response(none, i, j, kcn, kcs, force->newton_pair || j < nlocal);
+    });
   }
   comm_src = y;
   comm->reverse_comm_fix(this);
