@@ -45,7 +45,10 @@ ice_generate_styles()
 
 # The engine is third-party code: build it quietly; the package keeps its warnings.
 set_source_files_properties(${ICE_ENGINE_SOURCES} ${ICE_MAIN_SOURCE} PROPERTIES COMPILE_OPTIONS "-w")
-set_source_files_properties(${ICE_PACKAGE_SOURCES} PROPERTIES COMPILE_OPTIONS "-Wall;-Wextra;-Wno-unused-parameter")
+# -fopenmp-simd: the bond loop's "omp simd" batches (no OpenMP runtime); -fno-math-errno: sqrt
+# without the errno branch, so that those loops vectorise
+set_source_files_properties(${ICE_PACKAGE_SOURCES} PROPERTIES COMPILE_OPTIONS
+                            "-Wall;-Wextra;-Wno-unused-parameter;-fopenmp-simd;-fno-math-errno")
 
 add_library(liggghts_ice SHARED ${ICE_ENGINE_SOURCES} ${ICE_PACKAGE_SOURCES})
 target_include_directories(liggghts_ice PUBLIC "${ICE_STAGE_DIR}")

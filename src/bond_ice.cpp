@@ -2,6 +2,7 @@
 
 #include "bond_ice.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -22,14 +23,112 @@ using namespace LAMMPS_NS;
 using namespace IceBond;
 
 static const char HISTORY_ID[] = "ICE_BOND_HISTORY";
-// bonds ahead whose history slot and partner atom the force loop asks the cache for: the slots
-// lie 1 kB apart in the atoms' rows and the partners are scattered, which hardware prefetch
-// does not follow
-static const int PREFETCH = 8;
+
+// The force loop runs in batches of W bonds, one block of the history's rows each, in three
+// passes: gather the pairs' state into rows of W lanes, step the lanes LANES at a time
+// (IceBond::step on IceSimd::Pack: SIMD) on the block's history in place, scatter the forces.
+// The passes also keep the chains of dependent roots and divisions of one bond from stalling
+// the loads of the next.
+namespace LAMMPS_NS {
+namespace IceBond {
+enum { W = FixIceBondHistory::BLOCK };   // a multiple of LANES
+enum { XI = 0, XJ = 3, VI = 6, VJ = 9, WI = 12, WJ = 15, RI = 18, RJ = 19, NKIN = 20 };   // kinematics rows
+enum { FI = 0, TI = 3, TJ = 6, AXIS = 9, LENGTH = 12, FN = 13, SIGMA = 14, TAU = 15, MODE = 16,
+       NRES = 17 };   // result rows
+struct Batch {
+  int a[W], b[W];     // i (lower ID) and j of each lane
+  double kin[NKIN][W], coef[4][W], res[NRES][W];
+};
+}
+}
+
+namespace {
+using IceSimd::Pack;
+using IceSimd::LANES;
+
+inline Vec lane_vec(const double (*rows)[W], int row, int l)
+{
+  return Vec(rows[row][l], rows[row + 1][l], rows[row + 2][l]);
+}
+
+inline Pack load(const double *p)
+{
+  Pack r;
+  __builtin_memcpy(&r.v, p, sizeof(r.v));
+  return r;
+}
+
+inline void store(const Pack &v, double *p) { __builtin_memcpy(p, &v.v, sizeof(v.v)); }
+
+inline Vec3<Pack> load_vec(const double (*rows)[W], int row, int g)
+{
+  return Vec3<Pack>(load(rows[row] + g), load(rows[row + 1] + g), load(rows[row + 2] + g));
+}
+
+inline void store_vec(const Vec3<Pack> &v, double (*rows)[W], int row, int g)
+{
+  for (int k = 0; k < 3; k++) store(v[k], rows[row + k] + g);
+}
+
+// One step of lanes [0, nlanes) of the batch on its block of history rows; the lanes up to the
+// next multiple of LANES repeat lane 0's kinematics. Coefficients: the batch's rows, or
+// `uniform` for every lane. On x86-64 the function is compiled twice, for the baseline (SSE2: a
+// Pack in two registers) and for x86-64-v3 (AVX2 and FMA: one register), and the loader picks
+// the one the processor runs; the kernel is inlined into each (flatten).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define ICE_SIMD_TARGETS __attribute__((flatten, target_clones("arch=x86-64-v3", "default")))
+#else
+#define ICE_SIMD_TARGETS __attribute__((flatten))
+#endif
+template <bool Twist, bool Breakable>
+ICE_SIMD_TARGETS void step_batch(Batch &B, double (*hist)[W], int nlanes, const Coeffs *uniform, int pairing,
+                                 double dt)
+{
+  for (int l = nlanes; l % LANES; l++) {
+    for (int q = 0; q < NKIN; q++) B.kin[q][l] = B.kin[q][0];
+    for (int q = 0; q < 4; q++) B.coef[q][l] = B.coef[q][0];
+  }
+  for (int g = 0; g < nlanes; g += LANES) {
+    KinematicsT<Pack> p;
+    p.xi = load_vec(B.kin, XI, g);
+    p.xj = load_vec(B.kin, XJ, g);
+    p.vi = load_vec(B.kin, VI, g);
+    p.vj = load_vec(B.kin, VJ, g);
+    p.wi = load_vec(B.kin, WI, g);
+    p.wj = load_vec(B.kin, WJ, g);
+    p.ri = load(B.kin[RI] + g);
+    p.rj = load(B.kin[RJ] + g);
+    HistoryT<Pack> h;
+    h.r0 = load(hist[0] + g);
+    h.fs = load_vec(hist, 1, g);
+    h.mb = load_vec(hist, 4, g);
+    h.mt = load(hist[7] + g);
+    h.strength = load(hist[8] + g);
+    CoeffsT<Pack> c;
+    if (uniform) c = {Pack(uniform->kn), Pack(uniform->ks), Pack(uniform->sigma_max), Pack(uniform->tau_max)};
+    else c = {load(B.coef[0] + g), load(B.coef[1] + g), load(B.coef[2] + g), load(B.coef[3] + g)};
+    ResultT<Pack> r;
+    step<Twist, Breakable>(c, pairing, p, dt, h, r);
+    store(h.r0, hist[0] + g);
+    store_vec(h.fs, hist, 1, g);
+    store_vec(h.mb, hist, 4, g);
+    store(h.mt, hist[7] + g);
+    store_vec(r.fi, B.res, FI, g);
+    store_vec(r.ti, B.res, TI, g);
+    store_vec(r.tj, B.res, TJ, g);
+    store_vec(r.n, B.res, AXIS, g);
+    store(r.d, B.res[LENGTH] + g);
+    store(r.fn, B.res[FN] + g);
+    store(r.sigma, B.res[SIGMA] + g);
+    store(r.tau, B.res[TAU] + g);
+    store(r.mode, B.res[MODE] + g);
+  }
+}
+}  // namespace
 
 BondIce::BondIce(LAMMPS *lmp) :
-  Bond(lmp), pairing_(SEED), quasi2d_(false), breakable_(true), seed_(12345), hist_(NULL),
-  log_events_(false)
+  Bond(lmp), pairing_(SEED), quasi2d_(false), breakable_(true), seed_(12345), hist_(NULL), uniform_(false),
+  log_events_(false), batch_(new Batch)
 {
   writedata = 0;   // coefficients come from the deck: a data file with 'Bond Coeffs' would need
                    // bond_style before read_data
@@ -37,6 +136,7 @@ BondIce::BondIce(LAMMPS *lmp) :
 
 BondIce::~BondIce()
 {
+  delete batch_;
   if (allocated) memory->destroy(setflag);
 }
 
@@ -192,29 +292,10 @@ double BondIce::strength_factor(int type, int tag_lo, int tag_hi) const
   return std::pow(-std::log(u), 1.0 / m) / std::tgamma(1.0 + 1.0 / m);
 }
 
-// bondlist entry -> slot of the bond on its storing atom (bondlist[n][0], newton_bond on)
-void BondIce::map_slots()
-{
-  int **bondlist = neighbor->bondlist;
-  const int nbondlist = neighbor->nbondlist;
-  int *tag = atom->tag;
-  int *num_bond = atom->num_bond;
-  int **bond_atom = atom->bond_atom;
-  slot_.resize(nbondlist);
-  for (int n = 0; n < nbondlist; n++) {
-    const int i1 = bondlist[n][0], partner = tag[bondlist[n][1]];
-    int m = 0;
-    while (m < num_bond[i1] && bond_atom[i1][m] != partner) m++;
-    if (m == num_bond[i1]) error->one(FLERR, "Bond style ice: bond list and atom bonds disagree");
-    slot_[n] = m;
-  }
-}
-
 void BondIce::compute(int eflag, int vflag)
 {
   if (eflag || vflag) ev_setup(eflag, vflag);
   else evflag = 0;
-  if (neighbor->ago == 0 || (int) slot_.size() != neighbor->nbondlist) map_slots();
   if (quasi2d_) {
     if (breakable_) compute_bonds<false, true>();
     else compute_bonds<false, false>();
@@ -225,34 +306,43 @@ void BondIce::compute(int eflag, int vflag)
   if (breakable_) remove_broken();
 }
 
-// Bond n of the neighbor list: i = the atom with the lower ID (a), j the other (b), their
-// kinematics and the bond's history, so results do not depend on which atom stores the bond.
-void BondIce::pair_state(int n, int &a, int &b, Kinematics &p, History &h)
+// Bond n of the neighbor list into lane l: i = the atom with the lower ID, j the other, their
+// kinematics and the bond's coefficients, so results do not depend on which atom stores the
+// bond; a new bond gets its strength factor.
+void BondIce::gather(int n, int l)
 {
   double **x = atom->x, **v = atom->v, **omega = atom->omega;
   double *radius = atom->radius;
-  int *tag = atom->tag;
-  int **bondlist = neighbor->bondlist;
-  a = bondlist[n][0];
-  b = bondlist[n][1];
-  unpack_history(hist_->slot(a, slot_[n]), h);
-  if (tag[a] > tag[b]) std::swap(a, b);
-  p.xi = Vec(x[a][0], x[a][1], x[a][2]);
-  p.xj = Vec(x[b][0], x[b][1], x[b][2]);
-  p.vi = Vec(v[a][0], v[a][1], v[a][2]);
-  p.vj = Vec(v[b][0], v[b][1], v[b][2]);
-  p.wi = Vec(omega[a][0], omega[a][1], omega[a][2]);
-  p.wj = Vec(omega[b][0], omega[b][1], omega[b][2]);
-  p.ri = radius[a];
-  p.rj = radius[b];
-  if (h.strength == 0.0) h.strength = strength_factor(bondlist[n][2], tag[a], tag[b]);
+  const int *bond = neighbor->bondlist[n];
+  Batch &B = *batch_;
+  const int a = hist_->pair(n)[0], b = hist_->pair(n)[1];
+  B.a[l] = a;
+  B.b[l] = b;
+  for (int k = 0; k < 3; k++) {
+    B.kin[XI + k][l] = x[a][k];
+    B.kin[XJ + k][l] = x[b][k];
+    B.kin[VI + k][l] = v[a][k];
+    B.kin[VJ + k][l] = v[b][k];
+    B.kin[WI + k][l] = omega[a][k];
+    B.kin[WJ + k][l] = omega[b][k];
+  }
+  B.kin[RI][l] = radius[a];
+  B.kin[RJ][l] = radius[b];
+  if (!uniform_) {
+    const Coeffs &c = coeffs_[bond[2]];
+    B.coef[0][l] = c.kn;
+    B.coef[1][l] = c.ks;
+    B.coef[2][l] = c.sigma_max;
+    B.coef[3][l] = c.tau_max;
+  }
+  double &strength = hist_->value(n, 8);
+  if (strength == 0.0) strength = strength_factor(bond[2], atom->tag[a], atom->tag[b]);
 }
 
 template <bool Twist, bool Breakable>
 void BondIce::compute_bonds()
 {
   double **f = atom->f, **torque = atom->torque;
-  int *tag = atom->tag;
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   // setup() re-evaluates forces at an unchanged state: no increment then, so a run split in
@@ -260,79 +350,95 @@ void BondIce::compute_bonds()
   const double dt = update->setupflag ? 0.0 : update->dt;
   broken_.clear();
   nbroken_mode_[TENSILE] = nbroken_mode_[SHEAR] = 0;
+  uniform_ = atom->nbondtypes == 1;
 
-  int a, b;
-  Kinematics p;
-  History h;
-  Result r;
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  for (int n = 0; n < nbondlist; n++) {
-    if (n + PREFETCH < nbondlist) {   // the history slot and the partner of a bond ahead
-      const int *ahead = bondlist[n + PREFETCH];
-      const double *slot = hist_->slot(ahead[0], slot_[n + PREFETCH]);
-      __builtin_prefetch(slot, 1);
-      __builtin_prefetch(slot + NHISTORY - 1, 1);
-      __builtin_prefetch(x[ahead[1]]);
-      __builtin_prefetch(v[ahead[1]]);
-      __builtin_prefetch(omega[ahead[1]]);
-      __builtin_prefetch(f[ahead[1]], 1);
-      __builtin_prefetch(torque[ahead[1]], 1);
-    }
-    pair_state(n, a, b, p, h);
-    step<Twist, Breakable>(coeffs_[bondlist[n][2]], pairing_, p, dt, h, r);
-
-    if (Breakable && r.mode != INTACT) {
-      broken_.push_back(n);
-      nbroken_mode_[r.mode]++;
-      if (log_events_) {
-        IceBreakEvent e;
-        e.step = update->ntimestep;
-        e.time = update->get_cur_time();
-        e.tag_i = tag[a];
-        e.tag_j = tag[b];
-        const Vec c = p.xi + contact_offset(r.d, p.ri, p.rj) * r.n;
-        for (int k = 0; k < 3; k++) {
-          e.x[k] = c[k];
-          e.n[k] = r.n[k];
-          e.xi[k] = p.xi[k];
-          e.xj[k] = p.xj[k];
-        }
-        e.mode = r.mode;
-        e.sigma = r.sigma;
-        e.tau = r.tau;
-        event_log_.push_back(e);
+  Batch &B = *batch_;
+  double *rows = hist_->rows();
+  hist_->rows_changed();
+  for (int first = 0; first < nbondlist; first += W) {
+    const int nlanes = std::min(int(W), nbondlist - first);
+    double (*hist)[W] = reinterpret_cast<double (*)[W]>(rows + (size_t) first * NHISTORY);
+    for (int l = 0; l < nlanes; l++) gather(first + l, l);
+    step_batch<Twist, Breakable>(B, hist, nlanes, uniform_ ? &coeffs_[1] : NULL, pairing_, dt);
+    for (int l = 0; l < nlanes; l++) {
+      const int n = first + l, a = B.a[l], b = B.b[l];
+      const int mode = int(B.res[MODE][l]);
+      if (Breakable && mode != INTACT) {
+        broken_.push_back(n);
+        nbroken_mode_[mode]++;
+        if (log_events_) log_event(l);
+        continue;   // removed with all its forces and moments in the step it breaks
       }
-      continue;   // removed with all its forces and moments in the step it breaks
-    }
-    pack_history(h, hist_->slot(bondlist[n][0], slot_[n]));
-    for (int k = 0; k < 3; k++) {
-      f[a][k] += r.fi[k];
-      f[b][k] -= r.fi[k];
-      torque[a][k] += r.ti[k];
-      torque[b][k] += r.tj[k];
-    }
-    if (evflag) {
-      const double del[3] = {-r.d * r.n[0], -r.d * r.n[1], -r.d * r.n[2]};   // x_i - x_j
-      const double fi[3] = {r.fi[0], r.fi[1], r.fi[2]};
-      const double e = eflag_either ? IceBond::energy(coeffs_[bondlist[n][2]], pairing_, Section(p.ri, p.rj), r.fn, h) : 0.0;
-      ev_tally_xyz(a, b, e, fi, del);
+      for (int k = 0; k < 3; k++) {
+        f[a][k] += B.res[FI + k][l];
+        f[b][k] -= B.res[FI + k][l];
+        torque[a][k] += B.res[TI + k][l];
+        torque[b][k] += B.res[TJ + k][l];
+      }
+      if (evflag) {
+        const double d = B.res[LENGTH][l];
+        const double del[3] = {-d * B.res[AXIS][l], -d * B.res[AXIS + 1][l], -d * B.res[AXIS + 2][l]};   // x_i - x_j
+        const double fi[3] = {B.res[FI][l], B.res[FI + 1][l], B.res[FI + 2][l]};
+        double e = 0.0;
+        if (eflag_either) {
+          History h;
+          h.fs = lane_vec(hist, 1, l);
+          h.mb = lane_vec(hist, 4, l);
+          h.mt = hist[7][l];
+          e = IceBond::energy(coeffs_[bondlist[n][2]], pairing_, Section(B.kin[RI][l], B.kin[RJ][l]),
+                              B.res[FN][l], h);
+        }
+        ev_tally_xyz(a, b, e, fi, del);
+      }
     }
   }
 }
 
+// The break of the bond in lane l, for fix ice/breaks and dump ice/bond/vtk.
+void BondIce::log_event(int l)
+{
+  const Batch &B = *batch_;
+  IceBreakEvent e;
+  e.step = update->ntimestep;
+  e.time = update->get_cur_time();
+  e.tag_i = atom->tag[B.a[l]];
+  e.tag_j = atom->tag[B.b[l]];
+  const double ci = contact_offset(B.res[LENGTH][l], B.kin[RI][l], B.kin[RJ][l]);
+  for (int k = 0; k < 3; k++) {
+    e.n[k] = B.res[AXIS + k][l];
+    e.xi[k] = B.kin[XI + k][l];
+    e.xj[k] = B.kin[XJ + k][l];
+    e.x[k] = e.xi[k] + ci * e.n[k];
+  }
+  e.mode = int(B.res[MODE][l]);
+  e.sigma = B.res[SIGMA][l];
+  e.tau = B.res[TAU][l];
+  event_log_.push_back(e);
+}
+
 void BondIce::bond_values(int n, IceBondValues &out)
 {
-  if ((int) slot_.size() != neighbor->nbondlist) map_slots();
-  int a, b;
+  hist_->rows();
+  gather(n, 0);
+  const Batch &B = *batch_;
   Kinematics p;
+  p.xi = lane_vec(B.kin, XI, 0);
+  p.xj = lane_vec(B.kin, XJ, 0);
+  p.vi = lane_vec(B.kin, VI, 0);
+  p.vj = lane_vec(B.kin, VJ, 0);
+  p.wi = lane_vec(B.kin, WI, 0);
+  p.wj = lane_vec(B.kin, WJ, 0);
+  p.ri = B.kin[RI][0];
+  p.rj = B.kin[RJ][0];
   History h;
-  Result r;
-  pair_state(n, a, b, p, h);
+  double v[NHISTORY];
+  for (int q = 0; q < NHISTORY; q++) v[q] = hist_->value(n, q);
+  unpack_history(v, h);
   const int type = neighbor->bondlist[n][2];
+  Result r;
   step<true, false>(coeffs_[type], pairing_, p, 0.0, h, r);   // no increment: the state now
-  const Section sec(p.ri, p.rj);
-  out.tag_i = atom->tag[a];
-  out.tag_j = atom->tag[b];
+  out.tag_i = atom->tag[B.a[0]];
+  out.tag_j = atom->tag[B.b[0]];
   out.type = type;
   for (int k = 0; k < 3; k++) {
     out.xi[k] = p.xi[k];
@@ -344,45 +450,18 @@ void BondIce::bond_values(int n, IceBondValues &out)
   out.fs = h.fs.norm();
   out.mb = h.mb.norm();
   out.mt = h.mt;
-  stresses(sec, r.fn, h, out.sigma, out.tau);
+  stresses(Section(p.ri, p.rj), r.fn, h, out.sigma, out.tau);
 }
 
 // Take this step's broken bonds out of the atoms' bond lists, their history slots and the
 // neighbor bond list, and update the global counters.
 void BondIce::remove_broken()
 {
-  int **bondlist = neighbor->bondlist;
-  int *num_bond = atom->num_bond;
-  int **bond_atom = atom->bond_atom;
-  int **bond_type = atom->bond_type;
-  int *tag = atom->tag;
-
   int local[3] = {(int) broken_.size(), nbroken_mode_[TENSILE], nbroken_mode_[SHEAR]};
   int global[3];
   MPI_Allreduce(local, global, 3, MPI_INT, MPI_SUM, world);
   if (global[0] == 0) return;
-
-  for (size_t k = 0; k < broken_.size(); k++) {
-    const int n = broken_[k];
-    const int i1 = bondlist[n][0], partner = tag[bondlist[n][1]];
-    int m = 0;
-    while (bond_atom[i1][m] != partner) m++;
-    hist_->remove_slot(i1, m);
-    const int last = num_bond[i1] - 1;
-    bond_atom[i1][m] = bond_atom[i1][last];
-    bond_type[i1][m] = bond_type[i1][last];
-    num_bond[i1] = last;
-    bondlist[n][2] = -1;   // marked; compacted below
-  }
-  int kept = 0;
-  for (int n = 0; n < neighbor->nbondlist; n++) {
-    if (bondlist[n][2] < 0) continue;
-    if (kept != n) for (int c = 0; c < 4; c++) bondlist[kept][c] = bondlist[n][c];
-    kept++;
-  }
-  neighbor->nbondlist = kept;
-  map_slots();
-
+  if (!broken_.empty()) hist_->remove_bonds(broken_);
   atom->nbonds -= global[0];
   hist_->broken += global[0];
   hist_->tensile += global[1];
@@ -468,5 +547,5 @@ double BondIce::single(int, double, int, int, double &)
 
 double BondIce::memory_usage()
 {
-  return Bond::memory_usage() + slot_.capacity() * sizeof(int);
+  return Bond::memory_usage() + sizeof(Batch);
 }

@@ -16,6 +16,7 @@ BondStyle(ice,BondIce)
 #include "ice_bond_kernel.h"
 
 namespace LAMMPS_NS {
+namespace IceBond { struct Batch; }
 
 // One broken bond, kept for the step in which it broke.
 struct IceBreakEvent {
@@ -71,15 +72,16 @@ class BondIce : public Bond {
   std::vector<IceBond::Coeffs> coeffs_;
   std::vector<double> weibull_;   // Weibull modulus per type; 0 = every bond at full strength
   class FixIceBondHistory *hist_;
-  std::vector<int> slot_;         // bondlist entry -> bond slot on its storing atom
+  bool uniform_;                  // one bond type: the batches take its coefficients
   std::vector<int> broken_;       // bondlist entries broken this step
   int nbroken_mode_[3];           // this rank's breaks this step, by mode
   bool log_events_;
   std::vector<IceBreakEvent> event_log_;
 
   void allocate();
-  void map_slots();
-  void pair_state(int n, int &a, int &b, IceBond::Kinematics &p, IceBond::History &h);
+  IceBond::Batch *batch_;         // the force loop's working rows (bond_ice.cpp)
+  void gather(int n, int lane);
+  void log_event(int lane);
   template <bool Twist, bool Breakable> void compute_bonds();
   void remove_broken();
   void ev_tally_xyz(int, int, double, const double *, const double *);

@@ -5,8 +5,9 @@
    to it by intact bonds (an atom without bonds is a fragment of its own);
    global vector: 1 number of fragments, 2 atoms in the largest, 3 mean atoms per fragment,
    4 fragments of more than one atom.
-   Labels spread along the neighbor bond list (so through periodic images) until nothing
-   changes; owned atoms and their ghosts exchange labels by forward and reverse communication. */
+   Each rank joins its atoms and ghosts along the neighbor bond list (so through periodic
+   images) by union-find; owned atoms and their ghosts exchange labels by forward and reverse
+   communication until no label changes anywhere. */
 
 #include "compute_ice_fragments.h"
 
@@ -22,6 +23,16 @@
 #include "update.h"
 
 using namespace LAMMPS_NS;
+
+// the root of i's set, halving the path on the way
+static int find_root(std::vector<int> &parent, int i)
+{
+  while (parent[i] != i) {
+    parent[i] = parent[parent[i]];
+    i = parent[i];
+  }
+  return i;
+}
 
 ComputeIceFragments::ComputeIceFragments(LAMMPS *lmp, int &iarg, int narg, char **arg) :
   Compute(lmp, iarg, narg, arg), nmax(0), label(NULL)
@@ -60,20 +71,25 @@ void ComputeIceFragments::compute_peratom()
   for (int i = 0; i < nlocal; i++) label[i] = tag[i];
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
+  const int nall = nlocal + atom->nghost;
+  std::vector<int> parent(nall);
   int any = 1;
   while (any) {
     comm->forward_comm_compute(this);
+    // the local bonds' sets (union-find), each labelled by its lowest label
+    for (int i = 0; i < nall; i++) parent[i] = i;
+    for (int n = 0; n < nbondlist; n++) {
+      const int ra = find_root(parent, bondlist[n][0]), rb = find_root(parent, bondlist[n][1]);
+      if (ra == rb) continue;
+      if (label[ra] < label[rb]) parent[rb] = ra;
+      else parent[ra] = rb;
+    }
     int changed = 0;
-    // sweep the local bonds until the labels settle on this rank
-    for (bool again = true; again;) {
-      again = false;
-      for (int n = 0; n < nbondlist; n++) {
-        const int a = bondlist[n][0], b = bondlist[n][1];
-        if (label[a] != label[b]) {
-          label[a] = label[b] = std::min(label[a], label[b]);
-          again = true;
-          changed = 1;
-        }
+    for (int i = 0; i < nall; i++) {
+      const double lowest = label[find_root(parent, i)];
+      if (lowest < label[i]) {
+        label[i] = lowest;
+        changed = 1;
       }
     }
     comm->reverse_comm_compute(this);

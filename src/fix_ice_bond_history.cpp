@@ -10,12 +10,15 @@
 #include "error.h"
 #include "force.h"
 #include "memory.h"
+#include "neighbor.h"
 
 using namespace LAMMPS_NS;
+using namespace FixConst;
 
 // fix ID all ice/bond/history maxbond nvalues
 FixIceBondHistory::FixIceBondHistory(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), created(0), broken(0), tensile(0), shear(0), hist(NULL)
+  Fix(lmp, narg, arg), created(0), broken(0), tensile(0), shear(0), hist(NULL), loaded_(false),
+  changed_(false), loaded_build_(-1)
 {
   if (narg != 5) error->all(FLERR, "Illegal fix ice/bond/history command: "
                             "it is created by bond_style ice, not by an input script");
@@ -40,11 +43,111 @@ FixIceBondHistory::~FixIceBondHistory()
   memory->destroy(hist);
 }
 
-void FixIceBondHistory::remove_slot(int i, int m)
+int FixIceBondHistory::setmask()
 {
-  const int last = atom->num_bond[i] - 1;
-  if (m != last) memcpy(slot(i, m), slot(i, last), nvalues * sizeof(double));
-  set_slot_zero(i, last);
+  return PRE_EXCHANGE | MIN_PRE_EXCHANGE;
+}
+
+// bond-list entry n -> slot of the bond on its storing atom (bondlist[n][0], newton_bond on),
+// and its atoms in the order of their IDs
+void FixIceBondHistory::map_slots()
+{
+  int **bondlist = neighbor->bondlist;
+  const int nbondlist = neighbor->nbondlist;
+  int *tag = atom->tag, *num_bond = atom->num_bond;
+  int **bond_atom = atom->bond_atom;
+  slot_.resize(nbondlist);
+  pairs_.resize(2 * nbondlist);
+  for (int n = 0; n < nbondlist; n++) {
+    const int i1 = bondlist[n][0], i2 = bondlist[n][1], partner = tag[i2];
+    int m = 0;
+    while (m < num_bond[i1] && bond_atom[i1][m] != partner) m++;
+    if (m == num_bond[i1]) error->one(FLERR, "Bond style ice: bond list and atom bonds disagree");
+    slot_[n] = m;
+    const bool lower_first = tag[i1] < partner;
+    pairs_[2 * n] = lower_first ? i1 : i2;
+    pairs_[2 * n + 1] = lower_first ? i2 : i1;
+  }
+}
+
+void FixIceBondHistory::load_rows()
+{
+  map_slots();
+  int **bondlist = neighbor->bondlist;
+  const int nbonds = slot_.size();
+  rows_.assign(rows_size(nbonds), 0.0);
+  for (int n = 0; n < nbonds; n++) {
+    const double *h = slot(bondlist[n][0], slot_[n]);
+    for (int q = 0; q < nvalues; q++) value(n, q) = h[q];
+  }
+  loaded_ = true;
+  changed_ = false;
+  loaded_build_ = neighbor->ncalls;
+}
+
+double *FixIceBondHistory::rows()
+{
+  if (loaded_ && changed_ && loaded_build_ != neighbor->ncalls)   // the rows would be lost
+    error->one(FLERR, "Bond style ice: the neighbor lists were rebuilt without the bond history "
+               "being stored first (a neighbor build outside a run's pre_exchange)");
+  if (!loaded_ || loaded_build_ != neighbor->ncalls) load_rows();
+  else if ((int) slot_.size() != neighbor->nbondlist)
+    error->one(FLERR, "Bond style ice: the bond list changed without a neighbor build");
+  return rows_.empty() ? NULL : &rows_[0];
+}
+
+void FixIceBondHistory::store_rows()
+{
+  if (!loaded_ || !changed_) return;
+  int **bondlist = neighbor->bondlist;
+  for (int n = 0; n < (int) slot_.size(); n++) {
+    double *h = slot(bondlist[n][0], slot_[n]);
+    for (int q = 0; q < nvalues; q++) h[q] = value(n, q);
+  }
+  changed_ = false;
+}
+
+// Between runs the slots are the history (commands may change bonds or move atoms).
+void FixIceBondHistory::post_run()
+{
+  store_rows();
+  loaded_ = false;
+}
+
+// Take entries n (ascending) out of their atoms' bond lists, the neighbor bond list and the
+// rows (which stay the history: the slots follow at the next store_rows()). An atom's last bond
+// moves into the freed slot.
+void FixIceBondHistory::remove_bonds(const std::vector<int> &gone)
+{
+  int **bondlist = neighbor->bondlist;
+  int *tag = atom->tag, *num_bond = atom->num_bond;
+  int **bond_atom = atom->bond_atom, **bond_type = atom->bond_type;
+  for (size_t k = 0; k < gone.size(); k++) {
+    const int n = gone[k], i1 = bondlist[n][0], partner = tag[bondlist[n][1]];
+    const int last = num_bond[i1] - 1;
+    int m = 0;
+    while (bond_atom[i1][m] != partner) m++;
+    bond_atom[i1][m] = bond_atom[i1][last];
+    bond_type[i1][m] = bond_type[i1][last];
+    set_slot_zero(i1, last);
+    num_bond[i1] = last;
+    bondlist[n][2] = -1;   // marked; compacted below
+  }
+  int kept = 0;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    if (bondlist[n][2] < 0) continue;
+    if (kept != n) {
+      for (int c = 0; c < 4; c++) bondlist[kept][c] = bondlist[n][c];
+      for (int q = 0; q < nvalues; q++) value(kept, q) = value(n, q);
+    }
+    kept++;
+  }
+  for (int n = kept; n < neighbor->nbondlist && offset(n, 0) < rows_size(kept); n++)
+    for (int q = 0; q < nvalues; q++) value(n, q) = 0.0;   // the last block's unused lanes
+  neighbor->nbondlist = kept;
+  rows_.resize(rows_size(kept));
+  map_slots();
+  changed_ = true;
 }
 
 void FixIceBondHistory::set_slot_zero(int i, int m)
@@ -102,6 +205,7 @@ int FixIceBondHistory::maxsize_restart() { return perAtom + 1; }
 
 void FixIceBondHistory::write_restart(FILE *fp)
 {
+  store_rows();   // before the atoms' slots are packed
   double list[6] = {double(maxbond), double(nvalues), double(created), double(broken),
                     double(tensile), double(shear)};
   if (comm->me == 0) {
@@ -128,5 +232,6 @@ void FixIceBondHistory::restart(char *buf)
 
 double FixIceBondHistory::memory_usage()
 {
-  return double(atom->nmax) * perAtom * sizeof(double);
+  return double(atom->nmax) * perAtom * sizeof(double) + rows_.capacity() * sizeof(double) +
+         (slot_.capacity() + pairs_.capacity()) * sizeof(int);
 }

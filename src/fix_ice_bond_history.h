@@ -3,6 +3,13 @@
    Internal fix, created by bond_style ice (ID ICE_BOND_HISTORY). Each atom carries
    bond_per_atom slots of IceBond::NHISTORY doubles, slot m belonging to the atom's m-th bond, so
    the history migrates with the atom between MPI ranks and is written to restart files.
+   During a run the force loop works on a bond-ordered copy instead (rows()), where the atoms'
+   slots lie a kB apart: blocks of BLOCK bonds of the neighbor bond list, value q of entry n at
+   (n / BLOCK) BLOCK nvalues + q BLOCK + n % BLOCK, so that the loop reads and writes memory in
+   sequence and a block's values are the rows of a SIMD batch. The rows are loaded from the
+   slots after each neighbor build and stored back before atoms move or are written
+   (pre_exchange, the end of a run, restart files), as LAMMPS's fix bond/history does with its
+   bond store.
    It also keeps the global bond counters (created, broken, tensile, shear breaks), which survive
    restarts and a re-issued bond_style. */
 
@@ -15,6 +22,7 @@ FixStyle(ice/bond/history,FixIceBondHistory)
 #ifndef LMP_FIX_ICE_BOND_HISTORY_H
 #define LMP_FIX_ICE_BOND_HISTORY_H
 
+#include <vector>
 #include "fix.h"
 #include "lmptype.h"
 
@@ -24,12 +32,27 @@ class FixIceBondHistory : public Fix {
  public:
   FixIceBondHistory(class LAMMPS *, int, char **);
   ~FixIceBondHistory();
-  int setmask() { return 0; }
+  int setmask();
 
+  // the atoms' slots: current between runs (and whenever the rows are not loaded)
   double *slot(int i, int m) { return hist[i] + m * nvalues; }
   int slots() const { return maxbond; }
-  void remove_slot(int i, int m);   // the atom's last bond moves into slot m
   void set_slot_zero(int i, int m);
+
+  // the bond-ordered rows, loaded after a neighbor build; the caller that changes them says so
+  enum { BLOCK = 32 };
+  double *rows();
+  double &value(int n, int q) { return rows_[offset(n, q)]; }
+  const int *pair(int n) const { return &pairs_[2 * n]; }   // the bond's atoms, lower ID first
+  void rows_changed() { changed_ = true; }
+  void store_rows();                              // rows -> slots, if changed
+  void remove_bonds(const std::vector<int> &n);   // these bond-list entries, everywhere
+
+  void setup_pre_exchange() { store_rows(); }
+  void pre_exchange() { store_rows(); }
+  void min_setup_pre_exchange() { store_rows(); }
+  void min_pre_exchange() { store_rows(); }
+  void post_run();
 
   // global counters, identical on every rank
   bigint created, broken, tensile, shear;
@@ -52,6 +75,15 @@ class FixIceBondHistory : public Fix {
   int nvalues;    // doubles per slot
   int perAtom;    // maxbond * nvalues
   double **hist;
+  std::vector<double> rows_;   // nvalues per bond-list entry, in blocks
+  std::vector<int> slot_;      // bond-list entry -> slot on the atom storing the bond
+  std::vector<int> pairs_;     // bond-list entry -> its two local atoms, the lower ID first
+  bool loaded_, changed_;
+  bigint loaded_build_;        // neighbor->ncalls when the rows were loaded
+  size_t offset(int n, int q) const { return (size_t) (n / BLOCK) * BLOCK * nvalues + q * BLOCK + n % BLOCK; }
+  size_t rows_size(int nbonds) const { return (size_t) ((nbonds + BLOCK - 1) / BLOCK) * BLOCK * nvalues; }
+  void map_slots();
+  void load_rows();
 };
 
 }

@@ -20,31 +20,38 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>   // cross products
 #include <cmath>
+#include "ice_simd.h"
 
 namespace LAMMPS_NS {
 namespace IceBond {
 
-typedef Eigen::Vector3d Vec;
+template <typename T> using Vec3 = Eigen::Matrix<T, 3, 1>;
+typedef Vec3<double> Vec;
 
 enum MomentPairing { SEED = 0, POTYONDY = 1 };
 enum BreakMode { INTACT = 0, TENSILE = 1, SHEAR = 2 };
 
+// The physics below is written for a scalar type T: double (one bond) or IceSimd::Pack (one
+// bond per lane, ice_simd.h); choices are select(c, a, b), so the lanes need no branches.
+
 // Per-bond-type coefficients.
-struct Coeffs {
-  double kn;         // normal stiffness per unit area [Pa/m]
-  double ks;         // shear stiffness per unit area [Pa/m]
-  double sigma_max;  // normal (tensile) strength [Pa]
-  double tau_max;    // shear strength [Pa]
+template <typename T> struct CoeffsT {
+  T kn;         // normal stiffness per unit area [Pa/m]
+  T ks;         // shear stiffness per unit area [Pa/m]
+  T sigma_max;  // normal (tensile) strength [Pa]
+  T tau_max;    // shear strength [Pa]
 };
+typedef CoeffsT<double> Coeffs;
 
 // Per-bond history: everything the bond remembers between steps.
-struct History {
-  double r0;        // bond length at creation; 0 = not yet set (taken at the first step)
-  Vec fs;           // shear force on j, normal to the bond axis        (Eq. 6)
-  Vec mb;           // bending moment on j, normal to the bond axis     (Eq. 7)
-  double mt;        // twisting moment on j, about the bond axis        (Eq. 8)
-  double strength;  // this bond's strength factor (1 = the type's strength)
+template <typename T> struct HistoryT {
+  T r0;         // bond length at creation; 0 = not yet set (taken at the first step)
+  Vec3<T> fs;   // shear force on j, normal to the bond axis        (Eq. 6)
+  Vec3<T> mb;   // bending moment on j, normal to the bond axis     (Eq. 7)
+  T mt;         // twisting moment on j, about the bond axis        (Eq. 8)
+  T strength;   // this bond's strength factor (1 = the type's strength)
 };
+typedef HistoryT<double> History;
 enum { NHISTORY = 9 };  // r0, fs[3], mb[3], mt, strength: doubles per bond in the engine
 
 inline void unpack_history(const double *h, History &s)
@@ -66,64 +73,70 @@ inline void pack_history(const History &s, double *h)
 }
 
 // Cross-section of a bond between spheres of radii ri, rj.
-struct Section {
-  double R, A, I, J;
-  double invA, R_over_I, R_over_J;   // for Eqs. 9-10 without divisions
-  Section(double ri, double rj)
+template <typename T> struct SectionT {
+  T R, A, I, J;
+  T invA, R_over_I, R_over_J;   // for Eqs. 9-10 without divisions
+  SectionT(const T &ri, const T &rj)
   {
-    R = ri < rj ? ri : rj;
+    R = select(ri < rj, ri, rj);
     A = M_PI * R * R;
     I = 0.25 * M_PI * R * R * R * R;
     J = 2.0 * I;
-    const double invR = 1.0 / R;
+    const T invR = 1.0 / R;
     invA = invR * invR * (1.0 / M_PI);
     R_over_I = 4.0 * invR * invA;   // R / (pi R^4 / 4)
     R_over_J = 2.0 * invR * invA;
   }
 };
+typedef SectionT<double> Section;
 
 // The kinematic state of the pair at the force evaluation.
-struct Kinematics {
-  Vec xi, xj, vi, vj, wi, wj;
-  double ri, rj;
+template <typename T> struct KinematicsT {
+  Vec3<T> xi, xj, vi, vj, wi, wj;
+  T ri, rj;
 };
+typedef KinematicsT<double> Kinematics;
 
 // What one step of the bond gives.
-struct Result {
-  Vec fi;          // force on i (j gets -fi)
-  Vec ti, tj;      // torques on i and j
-  Vec n;           // unit bond axis, i to j
-  double d;        // current length
-  double fn;       // F_b^n, compression positive (Eq. 4)
-  double sigma;    // Eq. 9
-  double tau;      // Eq. 10
-  int mode;        // INTACT, TENSILE or SHEAR
+template <typename T> struct ResultT {
+  Vec3<T> fi;      // force on i (j gets -fi)
+  Vec3<T> ti, tj;  // torques on i and j
+  Vec3<T> n;       // unit bond axis, i to j
+  T d;             // current length
+  T fn;            // F_b^n, compression positive (Eq. 4)
+  T sigma;         // Eq. 9
+  T tau;           // Eq. 10
+  T mode;          // INTACT, TENSILE or SHEAR
 };
+typedef ResultT<double> Result;
 
 // Distance of the contact point from the centre of sphere i: the point divides the bond in the
 // ratio of the radii, so a rigid rotation of the pair produces no shear.
-inline double contact_offset(double d, double ri, double rj)
+template <typename T> inline T contact_offset(const T &d, const T &ri, const T &rj)
 {
   return d * ri * (1.0 / (ri + rj));
 }
 
 // Keep a history vector normal to the new axis with its magnitude: the incremental force and
-// moments follow the bond as it rotates.
-inline void rotate_to_axis(Vec &v, const Vec &n)
+// moments follow the bond as it rotates. A vector already normal to n is kept as it is.
+template <typename T> inline void rotate_to_axis(Vec3<T> &v, const Vec3<T> &n)
 {
-  const double vn = v.dot(n);
-  if (vn == 0.0) return;   // already normal (always so for the bending moment in quasi-2D)
-  const double mag2 = v.squaredNorm();
+  using std::sqrt;
+  const T vn = v.dot(n);
+  const T mag2 = v.squaredNorm();
   v -= vn * n;
-  const double now2 = v.squaredNorm();
-  if (now2 > 0.0) v *= std::sqrt(mag2 / now2);
+  const T now2 = v.squaredNorm();
+  const T positive = select(now2 > 0.0, now2, T(1.0));
+  v *= select(now2 > 0.0, T(sqrt(mag2 / positive)), T(1.0));
 }
 
 // The largest normal and shear stress in the bond's cross-section.
-inline void stresses(const Section &sec, double fn, const History &h, double &sigma, double &tau)
+template <typename T>
+inline void stresses(const SectionT<T> &sec, const T &fn, const HistoryT<T> &h, T &sigma, T &tau)
 {
-  sigma = -fn * sec.invA + h.mb.norm() * sec.R_over_I;               // Eq. 9
-  tau = h.fs.norm() * sec.invA + std::fabs(h.mt) * sec.R_over_J;     // Eq. 10
+  using std::fabs;
+  sigma = -fn * sec.invA + h.mb.norm() * sec.R_over_I;           // Eq. 9
+  tau = h.fs.norm() * sec.invA + fabs(h.mt) * sec.R_over_J;      // Eq. 10
 }
 
 // Elastic energy stored in the bond (normal, shear, bending and twisting springs).
@@ -137,49 +150,50 @@ inline double energy(const Coeffs &c, int pairing, const Section &sec, double fn
 
 // One step of the ice bond. Twist = false leaves out the twisting moment (quasi-2D: a single
 // layer moving in x-y and rotating about z has no twist). Breakable = false skips Eqs. 9-10.
-template <bool Twist, bool Breakable>
-inline void step(const Coeffs &c, int pairing, const Kinematics &p, double dt, History &h, Result &out)
+template <bool Twist, bool Breakable, typename T>
+inline void step(const CoeffsT<T> &c, int pairing, const KinematicsT<T> &p, double dt, HistoryT<T> &h,
+                 ResultT<T> &out)
 {
-  const Section sec(p.ri, p.rj);
-  const Vec del = p.xj - p.xi;
-  const double d = del.norm();
-  const Vec n = del * (1.0 / d);
-  if (h.r0 == 0.0) h.r0 = d;  // a new bond carries no load
+  const SectionT<T> sec(p.ri, p.rj);
+  const Vec3<T> del = p.xj - p.xi;
+  const T d = del.norm();
+  const Vec3<T> n = del * T(1.0 / d);
+  h.r0 = select(h.r0 == 0.0, d, h.r0);  // a new bond carries no load
 
   // normal force (Eq. 4)
-  const double fn = c.kn * sec.A * (h.r0 - d);
+  const T fn = c.kn * sec.A * (h.r0 - d);
 
   // shear force (Eqs. 5-6): relative velocity of the contact point, normal to the axis
-  const double ci = contact_offset(d, p.ri, p.rj);
-  const double cj = d - ci;
+  const T ci = contact_offset(d, p.ri, p.rj);
+  const T cj = d - ci;
   rotate_to_axis(h.fs, n);
-  Vec vrel = p.vj - p.vi - (ci * p.wi + cj * p.wj).cross(n);
-  const Vec vt = vrel - vrel.dot(n) * n;
-  h.fs -= c.ks * sec.A * dt * vt;
+  const Vec3<T> vrel = p.vj - p.vi - (ci * p.wi + cj * p.wj).cross(n);
+  const Vec3<T> vt = vrel - vrel.dot(n) * n;
+  h.fs -= T(c.ks * sec.A * dt) * vt;
 
   // moments (Eqs. 7-8) from the relative rotation increment
-  const double kb = (pairing == SEED) ? c.ks : c.kn;
-  const double kt = (pairing == SEED) ? c.kn : c.ks;
-  const Vec wrel = p.wj - p.wi;
+  const T kb = (pairing == SEED) ? c.ks : c.kn;
+  const T kt = (pairing == SEED) ? c.kn : c.ks;
+  const Vec3<T> wrel = p.wj - p.wi;
   rotate_to_axis(h.mb, n);
-  const double wn = wrel.dot(n);
-  h.mb -= kb * sec.I * dt * (wrel - wn * n);
+  const T wn = wrel.dot(n);
+  h.mb -= T(kb * sec.I * dt) * (wrel - wn * n);
   if (Twist) h.mt -= kt * sec.J * dt * wn;
 
   out.n = n;
   out.d = d;
   out.fn = fn;
-  out.mode = INTACT;
-  out.sigma = out.tau = 0.0;
+  out.mode = T(INTACT);
+  out.sigma = out.tau = T(0.0);
   if (Breakable) {
     stresses(sec, fn, h, out.sigma, out.tau);
-    if (out.sigma > c.sigma_max * h.strength) out.mode = TENSILE;
-    else if (out.tau > c.tau_max * h.strength) out.mode = SHEAR;
+    out.mode = select(out.sigma > c.sigma_max * h.strength, T(TENSILE),
+                      select(out.tau > c.tau_max * h.strength, T(SHEAR), T(INTACT)));
   }
 
-  const Vec fj = fn * n + h.fs;
+  const Vec3<T> fj = fn * n + h.fs;
   out.fi = -fj;
-  const Vec mj = h.mb + h.mt * n;
+  const Vec3<T> mj = h.mb + h.mt * n;
   out.ti = ci * n.cross(out.fi) - mj;
   out.tj = cj * n.cross(out.fi) + mj;
 }
