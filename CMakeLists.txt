@@ -45,10 +45,11 @@ ice_generate_styles()
 
 # The engine is third-party code: build it quietly; the package keeps its warnings.
 set_source_files_properties(${ICE_ENGINE_SOURCES} ${ICE_MAIN_SOURCE} PROPERTIES COMPILE_OPTIONS "-w")
-# -fopenmp-simd: the bond loop's "omp simd" batches (no OpenMP runtime); -fno-math-errno: sqrt
-# without the errno branch, so that those loops vectorise
+# -fno-math-errno: vector roots without the errno branch (the bond loop's SIMD batches);
+# -ffp-contract=off: no fused multiply-adds, so the AVX2 build of the batches gives the same
+# numbers, bit for bit, as the baseline one and the unit tests (fracture amplifies round-off)
 set_source_files_properties(${ICE_PACKAGE_SOURCES} PROPERTIES COMPILE_OPTIONS
-                            "-Wall;-Wextra;-Wno-unused-parameter;-fopenmp-simd;-fno-math-errno")
+                            "-Wall;-Wextra;-Wno-unused-parameter;-fno-math-errno;-ffp-contract=off")
 
 add_library(liggghts_ice SHARED ${ICE_ENGINE_SOURCES} ${ICE_PACKAGE_SOURCES})
 target_include_directories(liggghts_ice PUBLIC "${ICE_STAGE_DIR}")

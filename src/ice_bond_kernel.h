@@ -110,6 +110,19 @@ template <typename T> struct ResultT {
 };
 typedef ResultT<double> Result;
 
+// Dot product and length, summed in one order for both scalar types, (x0 y0 + x1 y1) + x2 y2:
+// Eigen's order for double; its generic one for other scalars is x0 y0 + (x1 y1 + x2 y2).
+template <typename T> inline T dot(const Vec3<T> &a, const Vec3<T> &b)
+{
+  return (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2];
+}
+
+template <typename T> inline T length(const Vec3<T> &a)
+{
+  using std::sqrt;
+  return sqrt(dot(a, a));
+}
+
 // Distance of the contact point from the centre of sphere i: the point divides the bond in the
 // ratio of the radii, so a rigid rotation of the pair produces no shear.
 template <typename T> inline T contact_offset(const T &d, const T &ri, const T &rj)
@@ -122,10 +135,10 @@ template <typename T> inline T contact_offset(const T &d, const T &ri, const T &
 template <typename T> inline void rotate_to_axis(Vec3<T> &v, const Vec3<T> &n)
 {
   using std::sqrt;
-  const T vn = v.dot(n);
-  const T mag2 = v.squaredNorm();
+  const T vn = dot(v, n);
+  const T mag2 = dot(v, v);
   v -= vn * n;
-  const T now2 = v.squaredNorm();
+  const T now2 = dot(v, v);
   const T positive = select(now2 > 0.0, now2, T(1.0));
   v *= select(now2 > 0.0, T(sqrt(mag2 / positive)), T(1.0));
 }
@@ -135,8 +148,8 @@ template <typename T>
 inline void stresses(const SectionT<T> &sec, const T &fn, const HistoryT<T> &h, T &sigma, T &tau)
 {
   using std::fabs;
-  sigma = -fn * sec.invA + h.mb.norm() * sec.R_over_I;           // Eq. 9
-  tau = h.fs.norm() * sec.invA + fabs(h.mt) * sec.R_over_J;      // Eq. 10
+  sigma = -fn * sec.invA + length(h.mb) * sec.R_over_I;          // Eq. 9
+  tau = length(h.fs) * sec.invA + fabs(h.mt) * sec.R_over_J;     // Eq. 10
 }
 
 // Elastic energy stored in the bond (normal, shear, bending and twisting springs).
@@ -156,7 +169,7 @@ inline void step(const CoeffsT<T> &c, int pairing, const KinematicsT<T> &p, doub
 {
   const SectionT<T> sec(p.ri, p.rj);
   const Vec3<T> del = p.xj - p.xi;
-  const T d = del.norm();
+  const T d = length(del);
   const Vec3<T> n = del * T(1.0 / d);
   h.r0 = select(h.r0 == 0.0, d, h.r0);  // a new bond carries no load
 
@@ -168,7 +181,7 @@ inline void step(const CoeffsT<T> &c, int pairing, const KinematicsT<T> &p, doub
   const T cj = d - ci;
   rotate_to_axis(h.fs, n);
   const Vec3<T> vrel = p.vj - p.vi - (ci * p.wi + cj * p.wj).cross(n);
-  const Vec3<T> vt = vrel - vrel.dot(n) * n;
+  const Vec3<T> vt = vrel - dot(vrel, n) * n;
   h.fs -= T(c.ks * sec.A * dt) * vt;
 
   // moments (Eqs. 7-8) from the relative rotation increment
@@ -176,7 +189,7 @@ inline void step(const CoeffsT<T> &c, int pairing, const KinematicsT<T> &p, doub
   const T kt = (pairing == SEED) ? c.kn : c.ks;
   const Vec3<T> wrel = p.wj - p.wi;
   rotate_to_axis(h.mb, n);
-  const T wn = wrel.dot(n);
+  const T wn = dot(wrel, n);
   h.mb -= T(kb * sec.I * dt) * (wrel - wn * n);
   if (Twist) h.mt -= kt * sec.J * dt * wn;
 

@@ -9,6 +9,7 @@ endif()
 add_executable(test_ice_bond_kernel unit/test_ice_bond_kernel.cpp)
 target_include_directories(test_ice_bond_kernel PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(test_ice_bond_kernel PRIVATE GTest::gtest_main Eigen3::Eigen)
+target_compile_options(test_ice_bond_kernel PRIVATE -fno-math-errno -ffp-contract=off)   # as the package
 gtest_discover_tests(test_ice_bond_kernel)
 
 add_executable(test_ice_wave_dispersion unit/test_ice_wave_dispersion.cpp)

@@ -1,5 +1,6 @@
 // Unit tests of the ice bond kernel (src/ice_bond_kernel.h), free of the engine.
 #include <gtest/gtest.h>
+#include <random>
 #include "ice_bond_kernel.h"
 
 using namespace LAMMPS_NS::IceBond;
@@ -175,4 +176,81 @@ TEST(IceBondKernel, LinearResponseIsSymmetricAndMatchesTheStep)
   linear_response(kSeed, SEED, sec, n, ci, cj, 0.0, 0.0, Vec::Zero(), Vec::Zero(), 1e-6 * p.vj,
                   Vec::Zero(), f, ti, tj);
   EXPECT_NEAR((f - r.fi).norm(), 0.0, 1e-9 * r.fi.norm());
+}
+
+namespace {
+
+// the kernel on LANES bonds at once (IceSimd::Pack, the engine's force loop) against the same
+// bonds one at a time (double): every result, bit for bit
+template <bool Twist, bool Breakable> void expect_lanes_match_scalar(unsigned seed)
+{
+  using LAMMPS_NS::IceSimd::Pack;
+  using LAMMPS_NS::IceSimd::LANES;
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Coeffs c = {kSeed.kn, kSeed.ks, 1e5, 1e5};   // weak: some lanes break
+  for (int trial = 0; trial < 2000; trial++) {
+    KinematicsT<Pack> P;
+    HistoryT<Pack> H;
+    Kinematics p[LANES];
+    History h[LANES];
+    Result r[LANES];
+    for (int l = 0; l < LANES; l++) {
+      p[l].xi = Vec(u(gen), u(gen), u(gen)) * 0.01;
+      p[l].xj = p[l].xi + Vec(0.1 + 0.01 * u(gen), 0.01 * u(gen), 0.01 * u(gen));
+      p[l].vi = Vec(u(gen), u(gen), u(gen));
+      p[l].vj = Vec(u(gen), u(gen), u(gen));
+      p[l].wi = Vec(u(gen), u(gen), u(gen));
+      p[l].wj = Vec(u(gen), u(gen), u(gen));
+      p[l].ri = 0.05 + 0.01 * u(gen);
+      p[l].rj = 0.05 + 0.01 * u(gen);
+      h[l].r0 = trial % 5 ? 0.1 : 0.0;   // some new bonds
+      h[l].fs = Vec(u(gen), u(gen), u(gen)) * 1e4;
+      h[l].mb = Vec(u(gen), u(gen), u(gen)) * 1e3;
+      h[l].mt = 1e3 * u(gen);
+      h[l].strength = 1.0 + 0.5 * u(gen);
+      for (int k = 0; k < 3; k++) {
+        P.xi[k].v[l] = p[l].xi[k];
+        P.xj[k].v[l] = p[l].xj[k];
+        P.vi[k].v[l] = p[l].vi[k];
+        P.vj[k].v[l] = p[l].vj[k];
+        P.wi[k].v[l] = p[l].wi[k];
+        P.wj[k].v[l] = p[l].wj[k];
+        H.fs[k].v[l] = h[l].fs[k];
+        H.mb[k].v[l] = h[l].mb[k];
+      }
+      P.ri.v[l] = p[l].ri;
+      P.rj.v[l] = p[l].rj;
+      H.r0.v[l] = h[l].r0;
+      H.mt.v[l] = h[l].mt;
+      H.strength.v[l] = h[l].strength;
+      step<Twist, Breakable>(c, SEED, p[l], 1e-5, h[l], r[l]);
+    }
+    const CoeffsT<Pack> C = {c.kn, c.ks, c.sigma_max, c.tau_max};
+    ResultT<Pack> R;
+    step<Twist, Breakable>(C, SEED, P, 1e-5, H, R);
+    for (int l = 0; l < LANES; l++) {
+      for (int k = 0; k < 3; k++) {
+        ASSERT_EQ(H.fs[k].v[l], h[l].fs[k]);
+        ASSERT_EQ(H.mb[k].v[l], h[l].mb[k]);
+        ASSERT_EQ(R.fi[k].v[l], r[l].fi[k]);
+        ASSERT_EQ(R.ti[k].v[l], r[l].ti[k]);
+        ASSERT_EQ(R.tj[k].v[l], r[l].tj[k]);
+      }
+      ASSERT_EQ(H.r0.v[l], h[l].r0);
+      ASSERT_EQ(H.mt.v[l], h[l].mt);
+      ASSERT_EQ(R.sigma.v[l], r[l].sigma);
+      ASSERT_EQ(R.tau.v[l], r[l].tau);
+      ASSERT_EQ(R.mode.v[l], r[l].mode);
+    }
+  }
+}
+
+}  // namespace
+
+TEST(IceBondKernel, SimdLanesMatchTheScalarKernel)
+{
+  expect_lanes_match_scalar<true, true>(1);
+  expect_lanes_match_scalar<false, true>(2);
+  expect_lanes_match_scalar<true, false>(3);
 }
