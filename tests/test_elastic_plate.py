@@ -6,8 +6,9 @@ restarts.
            drift (last tenth against first tenth) below 0.1 % of E0
   ranks    the same run on 1, 2 and 4 ranks ends in the same state (positions to 1e-12,
            velocities and spins to 1e-6 relative)
-  restart  write_restart at mid-run, read_restart, continue: the same state as the
-           uninterrupted run, to the same tolerances; so does the run split in two
+  restart  write_restart at mid-run (between two runs, and by 'restart N' during one),
+           read_restart, continue: the same state as the uninterrupted run, to the same
+           tolerances; so do the run split in two and the run writing restart files
   quasi2d  bond_style ice quasi2d yes (twist left out) gives the full 3D bond's result for
            this planar scene, where the twist is zero
 usage: test_elastic_plate.py energy|ranks|restart|quasi2d"""
@@ -81,6 +82,13 @@ def restart():
     rows = lmp.thermo(text)
     lmp.check(rows[0]["Step"] == 1000 and rows[0]["nb[1]"] == 385,
               "the restarted run starts at step 1000 with all 385 bonds")
+    # restart files written during a run (the bond history is stored from its bond-ordered
+    # copy first): the run is unchanged, and one continues it exactly
+    periodic, _ = final_state("periodic", restart_every=1000)
+    same_state(ref, periodic, "run 2000 writing restart files every 1000 steps vs run 2000")
+    resumed, _ = final_state("resumed_periodic", resume=1,
+                             restart_file=os.path.join(OUT, "periodic", "every.1000.restart"))
+    same_state(ref, resumed, "read the restart file written at step 1000 during the run, run to 2000 vs run 2000")
 
 
 def quasi2d():
