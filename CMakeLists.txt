@@ -49,7 +49,7 @@ set_source_files_properties(${ICE_ENGINE_SOURCES} ${ICE_MAIN_SOURCE} PROPERTIES 
 # -ffp-contract=off: no fused multiply-adds, so the AVX2 build of the batches gives the same
 # numbers, bit for bit, as the baseline one and the unit tests (fracture amplifies round-off)
 set_source_files_properties(${ICE_PACKAGE_SOURCES} PROPERTIES COMPILE_OPTIONS
-                            "-Wall;-Wextra;-Wno-unused-parameter;-fno-math-errno;-ffp-contract=off")
+                            "-Wall;-Wextra;-Wno-unused-parameter;-Wno-psabi;-fno-math-errno;-ffp-contract=off")
 
 add_library(liggghts_ice SHARED ${ICE_ENGINE_SOURCES} ${ICE_PACKAGE_SOURCES})
 target_include_directories(liggghts_ice PUBLIC "${ICE_STAGE_DIR}")

@@ -120,6 +120,8 @@ def summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
     loops = [(float(t), int(n)) for t, n in re.findall(r"^Loop time of (\S+) on \d+ procs for \d+ steps with (\d+) atoms",
                                                     log, re.M)]
     ratio = [float(v) for v in re.findall(r"dt/dt_crit = (\S+):", log)]
+    energy = re.findall(r"^wave: energy balance: kinetic \+ rotational \+ bonds \+ contacts = (\S+) J .*work of the "
+                        r"imposed motion (\S+) J, released by broken bonds (\S+) J; residual (\S+) J", log, re.M)
     a = np.loadtxt(os.path.join(run, "alpha.txt"), ndmin=2)
     initial = int(a[0, 4])                      # pieces before any break: spheres left without bonds
     a = a[a[:, 0] >= 0.0]                       # the travelling wave (tau >= 0)
@@ -151,6 +153,9 @@ def summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
            "fragment_length_median_multi": float(np.median(lengths[atoms > 1])) if (atoms > 1).any() else 0.0,
            "largest_fragment_atoms": int(atoms.max()), "largest_fragment_length": float(lengths.max()),
            "dt_over_dt_crit": max(ratio) if ratio else None, "loop_s": sum(t for t, _ in loops), "wall_s": wall}
+    if energy:   # the deck's energy balance: E, the work W of the imposed motion, released by breaks, residual
+        e, w, b, r = (float(v) for v in energy[-1])
+        res.update({"energy_J": e, "work_J": w, "released_J": b, "energy_residual_of_work": r / w if w else None})
     return res
 
 

@@ -343,13 +343,13 @@ template <bool Twist, bool Breakable>
 void BondIce::compute_bonds()
 {
   double **f = atom->f, **torque = atom->torque;
-  int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   // setup() re-evaluates forces at an unchanged state: no increment then, so a run split in
   // two (or continued from a restart) follows the same path as one run
   const double dt = update->setupflag ? 0.0 : update->dt;
   broken_.clear();
   nbroken_mode_[TENSILE] = nbroken_mode_[SHEAR] = 0;
+  released_ = 0.0;
   uniform_ = atom->nbondtypes == 1;
 
   Batch &B = *batch_;
@@ -366,6 +366,7 @@ void BondIce::compute_bonds()
       if (Breakable && mode != INTACT) {
         broken_.push_back(n);
         nbroken_mode_[mode]++;
+        released_ += lane_energy(n, l);
         if (log_events_) log_event(l);
         continue;   // removed with all its forces and moments in the step it breaks
       }
@@ -379,19 +380,22 @@ void BondIce::compute_bonds()
         const double d = B.res[LENGTH][l];
         const double del[3] = {-d * B.res[AXIS][l], -d * B.res[AXIS + 1][l], -d * B.res[AXIS + 2][l]};   // x_i - x_j
         const double fi[3] = {B.res[FI][l], B.res[FI + 1][l], B.res[FI + 2][l]};
-        double e = 0.0;
-        if (eflag_either) {
-          History h;
-          h.fs = lane_vec(hist, 1, l);
-          h.mb = lane_vec(hist, 4, l);
-          h.mt = hist[7][l];
-          e = IceBond::energy(coeffs_[bondlist[n][2]], pairing_, Section(B.kin[RI][l], B.kin[RJ][l]),
-                              B.res[FN][l], h);
-        }
-        ev_tally_xyz(a, b, e, fi, del);
+        ev_tally_xyz(a, b, eflag_either ? lane_energy(n, l) : 0.0, fi, del);
       }
     }
   }
+}
+
+// Elastic energy of bond n, in lane l of the batch, after its step.
+double BondIce::lane_energy(int n, int l) const
+{
+  const Batch &B = *batch_;
+  History h;
+  h.fs = Vec(hist_->value(n, 1), hist_->value(n, 2), hist_->value(n, 3));
+  h.mb = Vec(hist_->value(n, 4), hist_->value(n, 5), hist_->value(n, 6));
+  h.mt = hist_->value(n, 7);
+  return IceBond::energy(coeffs_[neighbor->bondlist[n][2]], pairing_, Section(B.kin[RI][l], B.kin[RJ][l]),
+                         B.res[FN][l], h);
 }
 
 // The break of the bond in lane l, for fix ice/breaks and dump ice/bond/vtk.
@@ -462,6 +466,9 @@ void BondIce::remove_broken()
   MPI_Allreduce(local, global, 3, MPI_INT, MPI_SUM, world);
   if (global[0] == 0) return;
   if (!broken_.empty()) hist_->remove_bonds(broken_);
+  double released = 0.0;
+  MPI_Allreduce(&released_, &released, 1, MPI_DOUBLE, MPI_SUM, world);
+  hist_->released += released;
   atom->nbonds -= global[0];
   hist_->broken += global[0];
   hist_->tensile += global[1];

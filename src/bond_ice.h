@@ -82,6 +82,8 @@ class BondIce : public Bond {
   IceBond::Batch *batch_;         // the force loop's working rows (bond_ice.cpp)
   void gather(int n, int lane);
   void log_event(int lane);
+  double lane_energy(int n, int lane) const;
+  double released_;               // elastic energy of this rank's bonds broken this step
   template <bool Twist, bool Breakable> void compute_bonds();
   void remove_broken();
   void ev_tally_xyz(int, int, double, const double *, const double *);

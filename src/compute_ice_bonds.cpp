@@ -2,7 +2,8 @@
 
    Global vector: 1 intact bonds (counted from the atoms' bond lists), 2 broken, 3 created,
    4 broken fraction alpha = broken/created (seed Eq. 15), 5 tensile breaks, 6 shear breaks,
-   7 intact + broken - created (0 unless a bond was lost). */
+   7 intact + broken - created (0 unless a bond was lost), 8 elastic energy the broken bonds
+   held when they broke [J]. */
 
 #include "compute_ice_bonds.h"
 
@@ -20,7 +21,7 @@ ComputeIceBonds::ComputeIceBonds(LAMMPS *lmp, int &iarg, int narg, char **arg) :
 {
   if (narg != iarg) error->all(FLERR, "Illegal compute ice/bonds command: it takes no arguments");
   vector_flag = 1;
-  size_vector = 7;
+  size_vector = 8;
   extvector = 0;
   vector = new double[size_vector];
 }
@@ -50,4 +51,5 @@ void ComputeIceBonds::compute_vector()
   vector[4] = h->tensile;
   vector[5] = h->shear;
   vector[6] = double(intact + h->broken - h->created);
+  vector[7] = h->released;
 }

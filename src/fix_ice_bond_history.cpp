@@ -17,7 +17,7 @@ using namespace FixConst;
 
 // fix ID all ice/bond/history maxbond nvalues
 FixIceBondHistory::FixIceBondHistory(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), created(0), broken(0), tensile(0), shear(0), hist(NULL), loaded_(false),
+  Fix(lmp, narg, arg), created(0), broken(0), tensile(0), shear(0), released(0.0), hist(NULL), loaded_(false),
   changed_(false), loaded_build_(-1)
 {
   if (narg != 5) error->all(FLERR, "Illegal fix ice/bond/history command: "
@@ -203,21 +203,25 @@ void FixIceBondHistory::unpack_restart(int nlocal, int nth)
 int FixIceBondHistory::size_restart(int) { return perAtom + 1; }
 int FixIceBondHistory::maxsize_restart() { return perAtom + 1; }
 
+// {-2 (this layout; the first value of the earlier one, without the released energy, was the
+// slot count, > 0), slots, values, created, broken, tensile, shear, released}
 void FixIceBondHistory::write_restart(FILE *fp)
 {
   store_rows();   // before the atoms' slots are packed
-  double list[6] = {double(maxbond), double(nvalues), double(created), double(broken),
-                    double(tensile), double(shear)};
+  double list[8] = {-2.0, double(maxbond), double(nvalues), double(created), double(broken),
+                    double(tensile), double(shear), released};
   if (comm->me == 0) {
     int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 6, fp);
+    fwrite(list, sizeof(double), 8, fp);
   }
 }
 
 void FixIceBondHistory::restart(char *buf)
 {
-  double *list = (double *) buf;
+  const double *all = (const double *) buf;
+  const bool with_energy = all[0] < 0.0;
+  const double *list = with_energy ? all + 1 : all;
   if (int(list[0]) != maxbond || int(list[1]) != nvalues) {
     char str[256];
     snprintf(str, sizeof(str), "Fix ice/bond/history: restart file holds %d bond slots of %d "
@@ -228,6 +232,7 @@ void FixIceBondHistory::restart(char *buf)
   broken = bigint(list[3]);
   tensile = bigint(list[4]);
   shear = bigint(list[5]);
+  released = with_energy ? list[6] : 0.0;
 }
 
 double FixIceBondHistory::memory_usage()

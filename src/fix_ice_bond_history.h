@@ -10,8 +10,8 @@
    slots after each neighbor build and stored back before atoms move or are written
    (pre_exchange, the end of a run, restart files), as LAMMPS's fix bond/history does with its
    bond store.
-   It also keeps the global bond counters (created, broken, tensile, shear breaks), which survive
-   restarts and a re-issued bond_style. */
+   It also keeps the global bond counters (created, broken, tensile, shear breaks, the energy
+   released by breaks), which survive restarts and a re-issued bond_style. */
 
 #ifdef FIX_CLASS
 
@@ -56,6 +56,7 @@ class FixIceBondHistory : public Fix {
 
   // global counters, identical on every rank
   bigint created, broken, tensile, shear;
+  double released;   // elastic energy the broken bonds held when they broke [J]
 
   void grow_arrays(int);
   void copy_arrays(int, int, int);

@@ -9,7 +9,12 @@
    integrator does not alter the imposed v_y. The velocity of the coming half step is set at
    setup and at the end of each step, after the integrator's final half step whichever fix
    comes first, so y advances by dt times the velocity at the half step (the midpoint rule).
-   Global scalar: the wave time t (negative during the ramp); vector: [t, tau = 2 t/(2 pi/omega)]. */
+   Global scalar: the wave time t (negative during the ramp); vector: [t, tau = 2 t/(2 pi/omega),
+   W], W the work the imposed motion has done on the group since the fix started: at each
+   imposition sum_i 1/2 m_i (v_new^2 - v_old^2) - f_y,i (v_old + v_new)/2 dt, the kinetic energy
+   it sets less the work of the forces it cancels (trapezoidal in time), so that kinetic +
+   elastic energy - W + energy released by broken bonds stays constant but for friction and the
+   integration error (the wave deck's energy balance). */
 
 #include "fix_wave_ice.h"
 
@@ -27,7 +32,8 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixWaveIce::FixWaveIce(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), ramp(0.0), phase0(0.0), origin(update->ntimestep)
+  Fix(lmp, narg, arg), ramp(0.0), phase0(0.0), origin(update->ntimestep), work(0.0),
+  work_ahead(0.0), last_imposed(-1)
 {
   if (narg < 6) error->all(FLERR, "Illegal fix wave/ice command: expected 'fix ID group wave/ice A2 k2 omega [ramp T] [phase P]'");
   amplitude = force->numeric(FLERR, arg[3]);
@@ -48,7 +54,7 @@ FixWaveIce::FixWaveIce(LAMMPS *lmp, int narg, char **arg) :
   restart_global = 1;
   scalar_flag = 1;
   vector_flag = 1;
-  size_vector = 2;
+  size_vector = 3;
   global_freq = 1;
   extscalar = extvector = 0;
   time_integrate = 0;   // sets v_y only; the integrator (fix nve/sphere) moves the atoms
@@ -70,40 +76,68 @@ double FixWaveIce::wave_time(bigint step) const
 }
 
 // v_y of the group at wave time t: one trigonometric function per particle, the time factors
-// once per call
-void FixWaveIce::impose(double t)
+// once per call; the work of the imposition (see the header) with the cancelled f_y kept by
+// post_force()
+void FixWaveIce::impose(double t, bool count_work)
 {
   double **x = atom->x, **v = atom->v;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
-  if (t < 0.0) {   // the ramp: u = A2 cos(k x) r(s), s = t + ramp in [0, ramp)
-    const double rate = amplitude * 0.5 * M_PI / ramp * std::sin(M_PI * (t + ramp) / ramp);
-    for (int i = 0; i < nlocal; i++)
-      if (mask[i] & groupbit) v[i][1] = rate * std::cos(k * x[i][0] + phase0);
-    return;
+  const bool ramping = t < 0.0;
+  double a, b;   // v_y = a trig(k x + b)
+  if (ramping) {   // the ramp: u = A2 cos(k x) r(s), s = t + ramp in [0, ramp)
+    a = amplitude * 0.5 * M_PI / ramp * std::sin(M_PI * (t + ramp) / ramp);
+    b = phase0;
+  } else {
+    a = amplitude * omega;
+    b = phase0 - omega * t;
   }
-  const double speed = amplitude * omega, shift = phase0 - omega * t;
-  for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) v[i][1] = speed * std::sin(k * x[i][0] + shift);
+  const double half_dt = 0.5 * update->dt;
+  double dw = 0.0, ahead = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double vnew = a * (ramping ? std::cos(k * x[i][0] + b) : std::sin(k * x[i][0] + b));
+    const double vold = v[i][1];
+    dw += (0.5 * mass_of(i) * (vnew - vold) - fy_[i] * half_dt) * (vnew + vold);
+    ahead += fy_[i] * vnew;
+    v[i][1] = vnew;
+  }
+  if (count_work) work += dw;
+  work_ahead = -ahead * half_dt;
+  last_imposed = update->ntimestep;
 }
 
+double FixWaveIce::mass_of(int i) const
+{
+  return atom->rmass_flag ? atom->rmass[i] : atom->mass[atom->type[i]];
+}
+
+// A run that continues the last one at its last step finds v_y imposed already: its work
+// was counted then.
 void FixWaveIce::setup(int)
 {
   post_force(0);
-  impose(wave_time(update->ntimestep) + 0.5 * update->dt);
+  impose(wave_time(update->ntimestep) + 0.5 * update->dt, update->ntimestep != last_imposed);
 }
 
 void FixWaveIce::post_force(int)
 {
   double **f = atom->f;
   int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; i++)
-    if (mask[i] & groupbit) f[i][1] = 0.0;
+  const int nlocal = atom->nlocal;
+  fy_.resize(nlocal);   // until final_integrate of this step: no atom moves between ranks
+  for (int i = 0; i < nlocal; i++) {
+    fy_[i] = 0.0;
+    if (mask[i] & groupbit) {
+      fy_[i] = f[i][1];
+      f[i][1] = 0.0;
+    }
+  }
 }
 
 void FixWaveIce::final_integrate()
 {
-  impose(wave_time(update->ntimestep) + 0.5 * update->dt);   // ready for the next step
+  impose(wave_time(update->ntimestep) + 0.5 * update->dt, true);   // ready for the next step
 }
 
 double FixWaveIce::compute_scalar()
@@ -114,20 +148,42 @@ double FixWaveIce::compute_scalar()
 double FixWaveIce::compute_vector(int n)
 {
   const double t = wave_time(update->ntimestep);
-  return n == 0 ? t : 2.0 * t * omega / (2.0 * M_PI);
+  if (n == 0) return t;
+  if (n == 1) return 2.0 * t * omega / (2.0 * M_PI);
+  return total_work(false);
 }
 
+// W at the state of the step's end: the forces' share of the half step ahead, counted with the
+// velocity just imposed, is left out until the step is made
+double FixWaveIce::total_work(bool with_ahead)
+{
+  double mine = with_ahead ? work : work - work_ahead, all = 0.0;
+  MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
+  return all;
+}
+
+// {-1 (this layout; the first value of the earlier one was the start step, >= 0), start step,
+// W with the half step ahead, which the restarted run's setup does not count again}
 void FixWaveIce::write_restart(FILE *fp)
 {
-  double list[1] = {double(origin)};
+  double list[3] = {-1.0, double(origin), total_work(true)};
   if (comm->me == 0) {
     int size = sizeof(list);
     fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 1, fp);
+    fwrite(list, sizeof(double), 3, fp);
   }
 }
 
 void FixWaveIce::restart(char *buf)
 {
-  origin = bigint(((double *) buf)[0]);
+  const double *list = (const double *) buf;
+  if (list[0] >= 0.0) {   // written before the work was kept
+    origin = bigint(list[0]);
+    work = 0.0;
+    if (comm->me == 0) error->warning(FLERR, "Fix wave/ice: the restart file has no work of the field; it counts from 0");
+    return;
+  }
+  origin = bigint(list[1]);
+  work = comm->me == 0 ? list[2] : 0.0;   // summed over the ranks when asked for
+  last_imposed = update->ntimestep;       // the file's v_y is imposed: setup counts no work
 }

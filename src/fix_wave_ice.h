@@ -10,6 +10,7 @@ FixStyle(wave/ice,FixWaveIce)
 #ifndef LMP_FIX_WAVE_ICE_H
 #define LMP_FIX_WAVE_ICE_H
 
+#include <vector>
 #include "fix.h"
 
 namespace LAMMPS_NS {
@@ -30,9 +31,16 @@ class FixWaveIce : public Fix {
  private:
   double amplitude, k, omega, ramp, phase0;
   bigint origin;   // step at which the fix started (ramp begins)
+  double work;     // this rank's share of the work of the imposed motion
+  double work_ahead; // its part for the half step after the last imposition
+  std::vector<double> fy_;   // the f_y that post_force cancelled, for the work
+  bigint last_imposed;       // step of the last imposition
+
+  double mass_of(int i) const;
+  double total_work(bool with_ahead);
 
   double wave_time(bigint step) const;   // time since the ramp ended
-  void impose(double t);                 // v_y of the group at wave time t
+  void impose(double t, bool count_work);   // v_y of the group at wave time t
 };
 
 }

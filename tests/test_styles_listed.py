@@ -24,7 +24,7 @@ def section(title):
 
 
 EXPECTED = {
-    "Compute styles:": {"ice/bonds", "ice/bond/local", "ice/fragments"},
+    "Compute styles:": {"ice/bonds", "ice/bond/local", "ice/fragments", "ice/contacts"},
     "Fix styles": {"ice/bond/history", "ice/breaks", "ice/2d", "check/timestep/ice", "wave/ice"},
     "Dump styles:": {"ice/bond/vtk"},
     "Command styles": {"create_ice_bonds"},
