@@ -45,6 +45,7 @@ struct Batch {
 namespace {
 using IceSimd::Pack;
 using IceSimd::LANES;
+static_assert(W % LANES == 0, "a history block holds whole packs of bonds");
 
 inline Vec lane_vec(const double (*rows)[W], int row, int l)
 {
