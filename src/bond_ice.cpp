@@ -74,8 +74,9 @@ inline void store_vec(const Vec3<Pack> &v, double (*rows)[W], int row, int g)
 // One step of lanes [0, nlanes) of the batch on its block of history rows; the lanes up to the
 // next multiple of LANES repeat lane 0's kinematics. Coefficients: the batch's rows, or
 // `uniform` for every lane. On x86-64 the function is compiled twice, for the baseline (SSE2: a
-// Pack in two registers) and for x86-64-v3 (AVX2 and FMA: one register), and the loader picks
-// the one the processor runs; the kernel is inlined into each (flatten).
+// Pack in two registers) and for x86-64-v3 (AVX2: one register; no fused multiply-adds, as the
+// package is compiled with -ffp-contract=off), and the loader picks the one the processor runs;
+// the kernel is inlined into each (flatten).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define ICE_SIMD_TARGETS __attribute__((flatten, target_clones("arch=x86-64-v3", "default")))
 #else
@@ -128,7 +129,7 @@ ICE_SIMD_TARGETS void step_batch(Batch &B, double (*hist)[W], int nlanes, const 
 }  // namespace
 
 BondIce::BondIce(LAMMPS *lmp) :
-  Bond(lmp), pairing_(SEED), quasi2d_(false), breakable_(true), seed_(12345), hist_(NULL), uniform_(false),
+  Bond(lmp), pairing_(SEED), quasi2d_(false), breakable_(true), seed_(12345), hist_(NULL),
   log_events_(false), batch_(new Batch)
 {
   writedata = 0;   // coefficients come from the deck: a data file with 'Bond Coeffs' would need
@@ -329,7 +330,7 @@ void BondIce::gather(int n, int l)
   }
   B.kin[RI][l] = radius[a];
   B.kin[RJ][l] = radius[b];
-  if (!uniform_) {
+  if (atom->nbondtypes > 1) {   // else the batch takes the one type's coefficients
     const Coeffs &c = coeffs_[bond[2]];
     B.coef[0][l] = c.kn;
     B.coef[1][l] = c.ks;
@@ -351,7 +352,7 @@ void BondIce::compute_bonds()
   broken_.clear();
   nbroken_mode_[TENSILE] = nbroken_mode_[SHEAR] = 0;
   released_ = 0.0;
-  uniform_ = atom->nbondtypes == 1;
+  const Coeffs *uniform = atom->nbondtypes == 1 ? &coeffs_[1] : NULL;
 
   Batch &B = *batch_;
   double *rows = hist_->rows();
@@ -360,7 +361,7 @@ void BondIce::compute_bonds()
     const int nlanes = std::min(int(W), nbondlist - first);
     double (*hist)[W] = reinterpret_cast<double (*)[W]>(rows + (size_t) first * NHISTORY);
     for (int l = 0; l < nlanes; l++) gather(first + l, l);
-    step_batch<Twist, Breakable>(B, hist, nlanes, uniform_ ? &coeffs_[1] : NULL, pairing_, dt);
+    step_batch<Twist, Breakable>(B, hist, nlanes, uniform, pairing_, dt);
     for (int l = 0; l < nlanes; l++) {
       const int n = first + l, a = B.a[l], b = B.b[l];
       const int mode = int(B.res[MODE][l]);
@@ -387,14 +388,21 @@ void BondIce::compute_bonds()
   }
 }
 
+// The history of bond n, from the rows.
+History BondIce::row_history(int n) const
+{
+  double v[NHISTORY];
+  for (int q = 0; q < NHISTORY; q++) v[q] = hist_->value(n, q);
+  History h;
+  unpack_history(v, h);
+  return h;
+}
+
 // Elastic energy of bond n, in lane l of the batch, after its step.
 double BondIce::lane_energy(int n, int l) const
 {
   const Batch &B = *batch_;
-  History h;
-  h.fs = Vec(hist_->value(n, 1), hist_->value(n, 2), hist_->value(n, 3));
-  h.mb = Vec(hist_->value(n, 4), hist_->value(n, 5), hist_->value(n, 6));
-  h.mt = hist_->value(n, 7);
+  const History h = row_history(n);
   return IceBond::energy(coeffs_[neighbor->bondlist[n][2]], pairing_, Section(B.kin[RI][l], B.kin[RJ][l]),
                          B.res[FN][l], h);
 }
@@ -435,10 +443,7 @@ void BondIce::bond_values(int n, IceBondValues &out)
   p.wj = lane_vec(B.kin, WJ, 0);
   p.ri = B.kin[RI][0];
   p.rj = B.kin[RJ][0];
-  History h;
-  double v[NHISTORY];
-  for (int q = 0; q < NHISTORY; q++) v[q] = hist_->value(n, q);
-  unpack_history(v, h);
+  History h = row_history(n);
   const int type = neighbor->bondlist[n][2];
   Result r;
   step<true, false>(coeffs_[type], pairing_, p, 0.0, h, r);   // no increment: the state now

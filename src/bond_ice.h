@@ -72,7 +72,6 @@ class BondIce : public Bond {
   std::vector<IceBond::Coeffs> coeffs_;
   std::vector<double> weibull_;   // Weibull modulus per type; 0 = every bond at full strength
   class FixIceBondHistory *hist_;
-  bool uniform_;                  // one bond type: the batches take its coefficients
   std::vector<int> broken_;       // bondlist entries broken this step
   int nbroken_mode_[3];           // this rank's breaks this step, by mode
   bool log_events_;
@@ -82,6 +81,7 @@ class BondIce : public Bond {
   IceBond::Batch *batch_;         // the force loop's working rows (bond_ice.cpp)
   void gather(int n, int lane);
   void log_event(int lane);
+  IceBond::History row_history(int n) const;
   double lane_energy(int n, int lane) const;
   double released_;               // elastic energy of this rank's bonds broken this step
   template <bool Twist, bool Breakable> void compute_bonds();

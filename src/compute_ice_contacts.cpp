@@ -12,10 +12,8 @@
 #include <cmath>
 #include "atom.h"
 #include "error.h"
-#include "fix_property_global.h"
 #include "force.h"
-#include "modify.h"
-#include "neigh_list.h"
+#include "ice_contact_law.h"
 #include "pair_gran.h"
 #include "update.h"
 
@@ -44,8 +42,8 @@ void ComputeIceContacts::init()
                "pair_style gran model hooke/stiffness tangential history");
   dnum_ = pair->dnum();   // history values per contact: the tangential spring first
   const int n = atom->ntypes;
-  Fix *fkn = modify->find_fix_property("kn", "property/global", "peratomtypepair", n, n, style, false);
-  Fix *fkt = modify->find_fix_property("kt", "property/global", "peratomtypepair", n, n, style, false);
+  FixPropertyGlobal *fkn = ice_contact_stiffness(modify, n, "kn", style);
+  FixPropertyGlobal *fkt = ice_contact_stiffness(modify, n, "kt", style);
   if (!fkn || !fkt)
     error->all(FLERR, "Compute ice/contacts requires the contact stiffnesses kn and kt "
                "(fix property/global kn/kt peratomtypepair)");
@@ -53,8 +51,8 @@ void ComputeIceContacts::init()
   kt_.resize(n * n);
   for (int a = 0; a < n; a++)
     for (int b = 0; b < n; b++) {
-      kn_[a * n + b] = static_cast<FixPropertyGlobal *>(fkn)->compute_array(a, b) / force->nktv2p;
-      kt_[a * n + b] = static_cast<FixPropertyGlobal *>(fkt)->compute_array(a, b) / force->nktv2p;
+      kn_[a * n + b] = fkn->compute_array(a, b) / force->nktv2p;
+      kt_[a * n + b] = fkt->compute_array(a, b) / force->nktv2p;
     }
 }
 
@@ -63,31 +61,20 @@ void ComputeIceContacts::compute_vector()
   invoked_vector = update->ntimestep;
   const NeighList *list = force->pair->list;
   const NeighList *hist = force->pair->listgranhistory;
-  double **x = atom->x;
-  double *radius = atom->radius;
   int *type = atom->type;
   const int nlocal = atom->nlocal, ntypes = atom->ntypes;
   double mine[3] = {0.0, 0.0, 0.0};
-  for (int ii = 0; list && ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const double *shear = hist ? hist->firstdouble[i] : NULL;
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-      const double reach = radius[i] + radius[j];
-      const double r2 = dx * dx + dy * dy + dz * dz;
-      if (r2 >= reach * reach) continue;
+  if (list)
+    ice_for_pairs_within(list, atom->x, atom->radius, 0.0, [&](int i, int j, int jj, double rsq) {
       const int t = (type[i] - 1) * ntypes + type[j] - 1;
       const double w = j < nlocal ? 1.0 : 0.5;
-      const double un = reach - std::sqrt(r2);
+      const double un = atom->radius[i] + atom->radius[j] - std::sqrt(rsq);
       mine[0] += w * 0.5 * kn_[t] * un * un;
-      if (shear) {
-        const double *s = shear + dnum_ * jj;
+      if (hist) {
+        const double *s = hist->firstdouble[i] + dnum_ * jj;
         mine[1] += w * 0.5 * kt_[t] * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
       }
       mine[2] += w;
-    }
-  }
+    });
   MPI_Allreduce(mine, vector, 3, MPI_DOUBLE, MPI_SUM, world);
 }

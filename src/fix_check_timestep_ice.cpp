@@ -22,9 +22,9 @@
 #include "bond_ice.h"
 #include "comm.h"
 #include "error.h"
-#include "fix_property_global.h"
 #include "force.h"
 #include "ice_args.h"
+#include "ice_contact_law.h"
 #include "memory.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -38,23 +38,6 @@ using namespace IceBond;
 
 // the largest share of the critical step a stop or warning suggests
 static const double SAFE_FRACTION = 0.8;
-
-// f(i, j) for every pair of the pair style's neighbor list whose centres are closer than
-// r_i + r_j + gap
-template <class F>
-static void for_pairs_within(const NeighList *list, double **x, const double *radius, double gap, F f)
-{
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    for (int jj = 0; jj < list->numneigh[i]; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      const double dx = x[j][0] - x[i][0], dy = x[j][1] - x[i][1], dz = x[j][2] - x[i][2];
-      const double reach = radius[i] + radius[j] + gap;
-      if (dx * dx + dy * dy + dz * dz < reach * reach) f(i, j);
-    }
-  }
-}
 
 FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), fraction(1.0), stop(false), every(0), maxiter(200), bond(NULL),
@@ -115,12 +98,10 @@ void FixCheckTimestepIce::init()
   if (kcn < 0.0) {
     // the contact law's stiffness, if the deck uses pair gran hooke/stiffness (one atom type)
     kcn = kcs = 0.0;
-    Fix *fkn = modify->find_fix_property("kn", "property/global", "peratomtypepair", atom->ntypes,
-                                         atom->ntypes, style, false);
-    Fix *fkt = modify->find_fix_property("kt", "property/global", "peratomtypepair", atom->ntypes,
-                                         atom->ntypes, style, false);
-    if (fkn) kcn = static_cast<FixPropertyGlobal *>(fkn)->compute_array(0, 0);
-    if (fkt) kcs = static_cast<FixPropertyGlobal *>(fkt)->compute_array(0, 0);
+    FixPropertyGlobal *fkn = ice_contact_stiffness(modify, atom->ntypes, "kn", style);
+    FixPropertyGlobal *fkt = ice_contact_stiffness(modify, atom->ntypes, "kt", style);
+    if (fkn) kcn = fkn->compute_array(0, 0);
+    if (fkt) kcs = fkt->compute_array(0, 0);
   }
 }
 
@@ -238,7 +219,7 @@ double FixCheckTimestepIce::estimate_unbonded()
   const double *rmass = atom->rmass;
   const double k = std::max(kcn, 3.5 * kcs);
   double lam = 0.0;
-  for_pairs_within(list, atom->x, atom->radius, neighbor->skin, [&](int i, int j) {
+  ice_for_pairs_within(list, atom->x, atom->radius, neighbor->skin, [&](int i, int j, int, double) {
     if (unbonded[i] || (unbonded[j] && j < nlocal)) lam = std::max(lam, k * (1.0 / rmass[i] + 1.0 / rmass[j]));
   });
   double all = 0.0;
@@ -271,7 +252,7 @@ void FixCheckTimestepIce::apply_stiffness()
   NeighList *list = force->pair ? force->pair->list : NULL;
   if (list && (kcn > 0.0 || kcs > 0.0)) {
     const Coeffs none = {0.0, 0.0, 0.0, 0.0};
-    for_pairs_within(list, x, radius, 0.0, [&](int i, int j) {
+    ice_for_pairs_within(list, x, radius, 0.0, [&](int i, int j, int, double) {
       add_response(none, i, j, kcn, kcs, force->newton_pair || j < nlocal);
     });
   }

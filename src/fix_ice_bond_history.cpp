@@ -48,22 +48,27 @@ int FixIceBondHistory::setmask()
   return PRE_EXCHANGE | MIN_PRE_EXCHANGE;
 }
 
+// the slot of atom i's bond with the atom of ID partner
+int FixIceBondHistory::slot_of(int i, int partner) const
+{
+  int m = 0;
+  while (m < atom->num_bond[i] && atom->bond_atom[i][m] != partner) m++;
+  if (m == atom->num_bond[i]) error->one(FLERR, "Bond style ice: bond list and atom bonds disagree");
+  return m;
+}
+
 // bond-list entry n -> slot of the bond on its storing atom (bondlist[n][0], newton_bond on),
 // and its atoms in the order of their IDs
 void FixIceBondHistory::map_slots()
 {
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
-  int *tag = atom->tag, *num_bond = atom->num_bond;
-  int **bond_atom = atom->bond_atom;
+  int *tag = atom->tag;
   slot_.resize(nbondlist);
   pairs_.resize(2 * nbondlist);
   for (int n = 0; n < nbondlist; n++) {
     const int i1 = bondlist[n][0], i2 = bondlist[n][1], partner = tag[i2];
-    int m = 0;
-    while (m < num_bond[i1] && bond_atom[i1][m] != partner) m++;
-    if (m == num_bond[i1]) error->one(FLERR, "Bond style ice: bond list and atom bonds disagree");
-    slot_[n] = m;
+    slot_[n] = slot_of(i1, partner);
     const bool lower_first = tag[i1] < partner;
     pairs_[2 * n] = lower_first ? i1 : i2;
     pairs_[2 * n + 1] = lower_first ? i2 : i1;
@@ -123,10 +128,8 @@ void FixIceBondHistory::remove_bonds(const std::vector<int> &gone)
   int *tag = atom->tag, *num_bond = atom->num_bond;
   int **bond_atom = atom->bond_atom, **bond_type = atom->bond_type;
   for (size_t k = 0; k < gone.size(); k++) {
-    const int n = gone[k], i1 = bondlist[n][0], partner = tag[bondlist[n][1]];
-    const int last = num_bond[i1] - 1;
-    int m = 0;
-    while (bond_atom[i1][m] != partner) m++;
+    const int n = gone[k], i1 = bondlist[n][0];
+    const int last = num_bond[i1] - 1, m = slot_of(i1, tag[bondlist[n][1]]);
     bond_atom[i1][m] = bond_atom[i1][last];
     bond_type[i1][m] = bond_type[i1][last];
     set_slot_zero(i1, last);

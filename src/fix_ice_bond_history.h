@@ -83,6 +83,7 @@ class FixIceBondHistory : public Fix {
   bigint loaded_build_;        // neighbor->ncalls when the rows were loaded
   size_t offset(int n, int q) const { return (size_t) (n / BLOCK) * BLOCK * nvalues + q * BLOCK + n % BLOCK; }
   size_t rows_size(int nbonds) const { return (size_t) ((nbonds + BLOCK - 1) / BLOCK) * BLOCK * nvalues; }
+  int slot_of(int i, int partner) const;
   void map_slots();
   void load_rows();
 };
