@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <cstdint>
 #include <cstring>
 #include <string>
 #include "atom.h"
@@ -24,20 +25,26 @@ using namespace IceBond;
 
 static const char HISTORY_ID[] = "ICE_BOND_HISTORY";
 
-// The force loop runs in batches of W bonds, one block of the history's rows each, in three
-// passes: gather the pairs' state into rows of W lanes, step the lanes LANES at a time
-// (IceBond::step on IceSimd::Pack: SIMD) on the block's history in place, scatter the forces.
+// The force loop: each step the atoms' kinematics are copied into records of a few doubles
+// (pack_records: one cache line in the plane), then the bonds run in batches of W, one block of
+// the history's rows each, in three passes: the lanes' atoms and coefficients (gather), the
+// lanes stepped LANES at a time with their atoms' records transposed into Packs (IceBond::step
+// or step_plane on IceSimd::Pack: SIMD) on the block's history in place, the forces scattered.
 // The passes also keep the chains of dependent roots and divisions of one bond from stalling
 // the loads of the next.
 namespace LAMMPS_NS {
 namespace IceBond {
 enum { W = FixIceBondHistory::BLOCK };   // a multiple of LANES
-enum { XI = 0, XJ = 3, VI = 6, VJ = 9, WI = 12, WJ = 15, RI = 18, RJ = 19, NKIN = 20 };   // kinematics rows
+// an atom's record: position, velocity, spin, radius (plane: the components step_plane uses)
+template <bool Plane> struct Record;
+template <> struct Record<true> { enum { SIZE = 8, X = 0, V = 2, SPIN = 4, R = 5 }; };
+template <> struct Record<false> { enum { SIZE = 12, X = 0, V = 3, SPIN = 6, R = 9 }; };
 enum { FI = 0, TI = 3, TJ = 6, AXIS = 9, LENGTH = 12, FN = 13, SIGMA = 14, TAU = 15, MODE = 16,
        NRES = 17 };   // result rows
 struct Batch {
-  int a[W], b[W];     // i (lower ID) and j of each lane
-  double kin[NKIN][W], coef[4][W], res[NRES][W];
+  const int *pairs;   // lane l's atoms i (lower ID) and j: pairs[2 l], pairs[2 l + 1]
+  int padded[2 * W];  // the last batch's pairs, padded to whole packs
+  double coef[4][W], res[NRES][W];
 };
 }
 }
@@ -46,11 +53,7 @@ namespace {
 using IceSimd::Pack;
 using IceSimd::LANES;
 static_assert(W % LANES == 0, "a history block holds whole packs of bonds");
-
-inline Vec lane_vec(const double (*rows)[W], int row, int l)
-{
-  return Vec(rows[row][l], rows[row + 1][l], rows[row + 2][l]);
-}
+static_assert(Record<true>::SIZE % LANES == 0 && Record<false>::SIZE % LANES == 0, "records of whole packs");
 
 inline Pack load(const double *p)
 {
@@ -71,66 +74,185 @@ inline void store_vec(const Vec3<Pack> &v, double (*rows)[W], int row, int g)
   for (int k = 0; k < 3; k++) store(v[k], rows[row + k] + g);
 }
 
-// One step of lanes [0, nlanes) of the batch on its block of history rows; the lanes up to the
-// next multiple of LANES repeat lane 0's kinematics. Coefficients: the batch's rows, or
-// `uniform` for every lane. On x86-64 the function is compiled twice, for the baseline (SSE2: a
-// Pack in two registers) and for x86-64-v3 (AVX2: one register; no fused multiply-adds, as the
-// package is compiled with -ffp-contract=off), and the loader picks the one the processor runs;
-// the kernel is inlined into each (flatten).
+// The records of LANES atoms as Packs, component by component: out[c].v[l] = record(atoms[2 l])[c].
+template <int Size> inline void load_records(const double *records, const int *atoms, Pack out[Size])
+{
+  static_assert(LANES == 4, "IceSimd::transpose takes four rows");
+  const double *r0 = records + (size_t) Size * atoms[0], *r1 = records + (size_t) Size * atoms[2];
+  const double *r2 = records + (size_t) Size * atoms[4], *r3 = records + (size_t) Size * atoms[6];
+  for (int c = 0; c < Size; c += LANES) IceSimd::transpose(r0 + c, r1 + c, r2 + c, r3 + c, out + c);
+}
+
+// The lanes up to the next multiple of LANES repeat lane 0's atoms and coefficients.
+void pad_lanes(Batch &B, int nlanes)
+{
+  if (nlanes % LANES == 0) return;
+  for (int l = 0; l < nlanes; l++) B.padded[2 * l] = B.pairs[2 * l], B.padded[2 * l + 1] = B.pairs[2 * l + 1];
+  for (int l = nlanes; l % LANES; l++) {
+    B.padded[2 * l] = B.pairs[0];
+    B.padded[2 * l + 1] = B.pairs[1];
+    for (int q = 0; q < 4; q++) B.coef[q][l] = B.coef[q][0];
+  }
+  B.pairs = B.padded;
+}
+
+// Coefficients of lanes [g, g + LANES): the batch's rows, or `uniform` for every lane.
+inline CoeffsT<Pack> lane_coeffs(const Batch &B, const Coeffs *uniform, int g)
+{
+  if (uniform) return {Pack(uniform->kn), Pack(uniform->ks), Pack(uniform->sigma_max), Pack(uniform->tau_max)};
+  return {load(B.coef[0] + g), load(B.coef[1] + g), load(B.coef[2] + g), load(B.coef[3] + g)};
+}
+
+inline void store_common(const Pack &d, const Pack &fn, const Pack &sigma, const Pack &tau, const Pack &mode,
+                         Batch &B, int g)
+{
+  store(d, B.res[LENGTH] + g);
+  store(fn, B.res[FN] + g);
+  store(sigma, B.res[SIGMA] + g);
+  store(tau, B.res[TAU] + g);
+  store(mode, B.res[MODE] + g);
+}
+
+// The kernel's state of lanes [g, g + LANES) in space and in the plane: from the atoms' records
+// and the history rows, and back (the plane leaves the z components of the force and the axis 0).
+inline Vec2<Pack> load_vec2(const double (*rows)[W], int row, int g)
+{
+  return Vec2<Pack>(load(rows[row] + g), load(rows[row + 1] + g));
+}
+
+inline void store_vec2(const Vec2<Pack> &v, double (*rows)[W], int row, int g)
+{
+  store(v[0], rows[row] + g);
+  store(v[1], rows[row + 1] + g);
+  store(Pack(0.0), rows[row + 2] + g);
+}
+
+inline Vec3<Pack> record_vec(const Pack *r, int q) { return Vec3<Pack>(r[q], r[q + 1], r[q + 2]); }
+
+inline void load_state(const Pack *ri, const Pack *rj, const double (*hist)[W], int g, KinematicsT<Pack> &p,
+                       HistoryT<Pack> &h)
+{
+  typedef Record<false> R;
+  p.xi = record_vec(ri, R::X);
+  p.xj = record_vec(rj, R::X);
+  p.vi = record_vec(ri, R::V);
+  p.vj = record_vec(rj, R::V);
+  p.wi = record_vec(ri, R::SPIN);
+  p.wj = record_vec(rj, R::SPIN);
+  p.ri = ri[R::R];
+  p.rj = rj[R::R];
+  h.r0 = load(hist[0] + g);
+  h.fs = load_vec(hist, 1, g);
+  h.mb = load_vec(hist, 4, g);
+  h.mt = load(hist[7] + g);
+  h.strength = load(hist[8] + g);
+}
+
+inline void load_state(const Pack *ri, const Pack *rj, const double (*hist)[W], int g, PlaneKinematicsT<Pack> &p,
+                       PlaneHistoryT<Pack> &h)
+{
+  typedef Record<true> R;
+  p.xi = Vec2<Pack>(ri[R::X], ri[R::X + 1]);
+  p.xj = Vec2<Pack>(rj[R::X], rj[R::X + 1]);
+  p.vi = Vec2<Pack>(ri[R::V], ri[R::V + 1]);
+  p.vj = Vec2<Pack>(rj[R::V], rj[R::V + 1]);
+  p.wi = ri[R::SPIN];
+  p.wj = rj[R::SPIN];
+  p.ri = ri[R::R];
+  p.rj = rj[R::R];
+  h.r0 = load(hist[0] + g);
+  h.fs = load_vec2(hist, 1, g);
+  h.mb = load(hist[6] + g);
+  h.strength = load(hist[8] + g);
+}
+
+inline void store_state(const HistoryT<Pack> &h, const ResultT<Pack> &r, double (*hist)[W], Batch &B, int g)
+{
+  store(h.r0, hist[0] + g);
+  store_vec(h.fs, hist, 1, g);
+  store_vec(h.mb, hist, 4, g);
+  store(h.mt, hist[7] + g);
+  store_vec(r.fi, B.res, FI, g);
+  store_vec(r.ti, B.res, TI, g);
+  store_vec(r.tj, B.res, TJ, g);
+  store_vec(r.n, B.res, AXIS, g);
+}
+
+inline void store_state(const PlaneHistoryT<Pack> &h, const PlaneResultT<Pack> &r, double (*hist)[W], Batch &B,
+                        int g)
+{
+  store(h.r0, hist[0] + g);
+  store_vec2(h.fs, hist, 1, g);   // fs_z = 0
+  store(h.mb, hist[6] + g);
+  store_vec2(r.fi, B.res, FI, g);
+  store(r.ti, B.res[TI + 2] + g);
+  store(r.tj, B.res[TJ + 2] + g);
+  store_vec2(r.n, B.res, AXIS, g);
+}
+
+template <bool Breakable>
+inline void kernel(const CoeffsT<Pack> &c, int pairing, const KinematicsT<Pack> &p, double dt, HistoryT<Pack> &h,
+                   ResultT<Pack> &r)
+{
+  step<Breakable>(c, pairing, p, dt, h, r);
+}
+
+template <bool Breakable>
+inline void kernel(const CoeffsT<Pack> &c, int pairing, const PlaneKinematicsT<Pack> &p, double dt,
+                   PlaneHistoryT<Pack> &h, PlaneResultT<Pack> &r)
+{
+  step_plane<Breakable>(c, pairing, p, dt, h, r);
+}
+
+template <bool Plane> struct KernelTypes;
+template <> struct KernelTypes<false> {
+  typedef KinematicsT<Pack> Kinematics;
+  typedef HistoryT<Pack> History;
+  typedef ResultT<Pack> Result;
+};
+template <> struct KernelTypes<true> {
+  typedef PlaneKinematicsT<Pack> Kinematics;
+  typedef PlaneHistoryT<Pack> History;
+  typedef PlaneResultT<Pack> Result;
+};
+
+// One step of lanes [0, nlanes) of the batch on its block of history rows: IceBond::step, or
+// step_plane for a layer in the x-y plane. On x86-64 the function is compiled twice, for the
+// baseline (SSE2: a Pack in two registers) and for x86-64-v3 (AVX2: one register; no fused
+// multiply-adds, as the package is compiled with -ffp-contract=off), and the loader picks the
+// one the processor runs; the kernel is inlined into each (flatten).
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
 #define ICE_SIMD_TARGETS __attribute__((flatten, target_clones("arch=x86-64-v3", "default")))
 #else
 #define ICE_SIMD_TARGETS __attribute__((flatten))
 #endif
-template <bool Twist, bool Breakable>
-ICE_SIMD_TARGETS void step_batch(Batch &B, double (*hist)[W], int nlanes, const Coeffs *uniform, int pairing,
-                                 double dt)
+template <bool Plane, bool Breakable>
+ICE_SIMD_TARGETS void step_batch(Batch &B, const double *records, double (*hist)[W], int nlanes,
+                                 const Coeffs *uniform, int pairing, double dt)
 {
-  for (int l = nlanes; l % LANES; l++) {
-    for (int q = 0; q < NKIN; q++) B.kin[q][l] = B.kin[q][0];
-    for (int q = 0; q < 4; q++) B.coef[q][l] = B.coef[q][0];
-  }
+  typedef Record<Plane> R;
+  typedef KernelTypes<Plane> K;
+  pad_lanes(B, nlanes);
   for (int g = 0; g < nlanes; g += LANES) {
-    KinematicsT<Pack> p;
-    p.xi = load_vec(B.kin, XI, g);
-    p.xj = load_vec(B.kin, XJ, g);
-    p.vi = load_vec(B.kin, VI, g);
-    p.vj = load_vec(B.kin, VJ, g);
-    p.wi = load_vec(B.kin, WI, g);
-    p.wj = load_vec(B.kin, WJ, g);
-    p.ri = load(B.kin[RI] + g);
-    p.rj = load(B.kin[RJ] + g);
-    HistoryT<Pack> h;
-    h.r0 = load(hist[0] + g);
-    h.fs = load_vec(hist, 1, g);
-    h.mb = load_vec(hist, 4, g);
-    h.mt = load(hist[7] + g);
-    h.strength = load(hist[8] + g);
-    CoeffsT<Pack> c;
-    if (uniform) c = {Pack(uniform->kn), Pack(uniform->ks), Pack(uniform->sigma_max), Pack(uniform->tau_max)};
-    else c = {load(B.coef[0] + g), load(B.coef[1] + g), load(B.coef[2] + g), load(B.coef[3] + g)};
-    ResultT<Pack> r;
-    step<Twist, Breakable>(c, pairing, p, dt, h, r);
-    store(h.r0, hist[0] + g);
-    store_vec(h.fs, hist, 1, g);
-    store_vec(h.mb, hist, 4, g);
-    store(h.mt, hist[7] + g);
-    store_vec(r.fi, B.res, FI, g);
-    store_vec(r.ti, B.res, TI, g);
-    store_vec(r.tj, B.res, TJ, g);
-    store_vec(r.n, B.res, AXIS, g);
-    store(r.d, B.res[LENGTH] + g);
-    store(r.fn, B.res[FN] + g);
-    store(r.sigma, B.res[SIGMA] + g);
-    store(r.tau, B.res[TAU] + g);
-    store(r.mode, B.res[MODE] + g);
+    Pack ri[R::SIZE], rj[R::SIZE];
+    load_records<R::SIZE>(records, B.pairs + 2 * g, ri);
+    load_records<R::SIZE>(records, B.pairs + 2 * g + 1, rj);
+    typename K::Kinematics p;
+    typename K::History h;
+    typename K::Result r;
+    load_state(ri, rj, hist, g, p, h);
+    kernel<Breakable>(lane_coeffs(B, uniform, g), pairing, p, dt, h, r);
+    store_state(h, r, hist, B, g);
+    store_common(r.d, r.fn, r.sigma, r.tau, r.mode, B, g);
   }
 }
+
+inline Vec atom_vec(double **array, int i) { return Vec(array[i][0], array[i][1], array[i][2]); }
 }  // namespace
 
 BondIce::BondIce(LAMMPS *lmp) :
   Bond(lmp), pairing_(SEED), quasi2d_(false), breakable_(true), seed_(12345), hist_(NULL),
-  log_events_(false), batch_(new Batch)
+  log_events_(false), batch_(new Batch()), records_at_(NULL)
 {
   writedata = 0;   // coefficients come from the deck: a data file with 'Bond Coeffs' would need
                    // bond_style before read_data
@@ -298,53 +420,83 @@ void BondIce::compute(int eflag, int vflag)
 {
   if (eflag || vflag) ev_setup(eflag, vflag);
   else evflag = 0;
+  if (update->setupflag) {
+    hist_->rows();
+    setup_bonds();
+  }
   if (quasi2d_) {
-    if (breakable_) compute_bonds<false, true>();
-    else compute_bonds<false, false>();
-  } else {
     if (breakable_) compute_bonds<true, true>();
     else compute_bonds<true, false>();
+  } else {
+    if (breakable_) compute_bonds<false, true>();
+    else compute_bonds<false, false>();
   }
   if (breakable_) remove_broken();
 }
 
-// Bond n of the neighbor list into lane l: i = the atom with the lower ID, j the other, their
-// kinematics and the bond's coefficients, so results do not depend on which atom stores the
-// bond; a new bond gets its strength factor.
-void BondIce::gather(int n, int l)
+// Each atom's record (IceBond::Record), for this step's batches.
+template <bool Plane>
+void BondIce::pack_records()
 {
-  double **x = atom->x, **v = atom->v, **omega = atom->omega;
-  double *radius = atom->radius;
-  const int *bond = neighbor->bondlist[n];
-  Batch &B = *batch_;
-  const int a = hist_->pair(n)[0], b = hist_->pair(n)[1];
-  B.a[l] = a;
-  B.b[l] = b;
-  for (int k = 0; k < 3; k++) {
-    B.kin[XI + k][l] = x[a][k];
-    B.kin[XJ + k][l] = x[b][k];
-    B.kin[VI + k][l] = v[a][k];
-    B.kin[VJ + k][l] = v[b][k];
-    B.kin[WI + k][l] = omega[a][k];
-    B.kin[WJ + k][l] = omega[b][k];
+  typedef Record<Plane> R;
+  double **x = atom->x, **v = atom->v, **omega = atom->omega, *radius = atom->radius;
+  const int n = atom->nlocal + atom->nghost;
+  records_.resize((size_t) n * R::SIZE + 8);
+  double *r = records_.data();
+  r += (8 - ((uintptr_t) r / sizeof(double)) % 8) % 8;   // 64-byte aligned: one cache line in the plane
+  records_at_ = r;
+  for (int i = 0; i < n; i++, r += R::SIZE) {
+    for (int k = 0; k < (Plane ? 2 : 3); k++) {
+      r[R::X + k] = x[i][k];
+      r[R::V + k] = v[i][k];
+    }
+    if (Plane) r[R::SPIN] = omega[i][2];
+    else for (int k = 0; k < 3; k++) r[R::SPIN + k] = omega[i][k];
+    r[R::R] = radius[i];
+    for (int q = R::R + 1; q < R::SIZE; q++) r[q] = 0.0;
   }
-  B.kin[RI][l] = radius[a];
-  B.kin[RJ][l] = radius[b];
-  if (atom->nbondtypes > 1) {   // else the batch takes the one type's coefficients
-    const Coeffs &c = coeffs_[bond[2]];
+}
+
+// Bonds first, ..., first + nlanes - 1 of the neighbor list into lanes 0, ...: i = the atom
+// with the lower ID, j the other (so results do not depend on which atom stores the bond), and
+// with more than one bond type the bonds' coefficients.
+void BondIce::gather(int first, int nlanes)
+{
+  Batch &B = *batch_;
+  B.pairs = hist_->pair(first);
+  if (atom->nbondtypes == 1) return;   // the batch takes the one type's coefficients
+  for (int l = 0; l < nlanes; l++) {
+    const Coeffs &c = coeffs_[neighbor->bondlist[first + l][2]];
     B.coef[0][l] = c.kn;
     B.coef[1][l] = c.ks;
     B.coef[2][l] = c.sigma_max;
     B.coef[3][l] = c.tau_max;
   }
-  double &strength = hist_->value(n, 8);
-  if (strength == 0.0) strength = strength_factor(bond[2], atom->tag[a], atom->tag[b]);
 }
 
-template <bool Twist, bool Breakable>
+// At the start of a run: new bonds get their strength factors, and with quasi2d every bond
+// must lie in the x-y plane.
+void BondIce::setup_bonds()
+{
+  double **x = atom->x;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    const int a = hist_->pair(n)[0], b = hist_->pair(n)[1];
+    double &strength = hist_->value(n, 8);
+    if (strength == 0.0) strength = strength_factor(neighbor->bondlist[n][2], atom->tag[a], atom->tag[b]);
+    const double dz = x[b][2] - x[a][2];
+    if (quasi2d_ && std::fabs(dz) > 1e-9 * (atom->radius[a] + atom->radius[b])) {
+      char msg[256];
+      snprintf(msg, sizeof(msg), "Bond style ice quasi2d yes: the bond of atoms %d and %d is not in the x-y plane "
+               "(dz = %g); quasi2d needs a single layer of equal z", atom->tag[a], atom->tag[b], dz);
+      error->one(FLERR, msg);
+    }
+  }
+}
+
+template <bool Plane, bool Breakable>
 void BondIce::compute_bonds()
 {
-  double **f = atom->f, **torque = atom->torque;
+  double *f = atom->f[0], *torque = atom->torque[0];   // contiguous, as in gather()
   const int nbondlist = neighbor->nbondlist;
   // setup() re-evaluates forces at an unchanged state: no increment then, so a run split in
   // two (or continued from a restart) follows the same path as one run
@@ -357,13 +509,14 @@ void BondIce::compute_bonds()
   Batch &B = *batch_;
   double *rows = hist_->rows();
   hist_->rows_changed();
+  pack_records<Plane>();
   for (int first = 0; first < nbondlist; first += W) {
     const int nlanes = std::min(int(W), nbondlist - first);
     double (*hist)[W] = reinterpret_cast<double (*)[W]>(rows + (size_t) first * NHISTORY);
-    for (int l = 0; l < nlanes; l++) gather(first + l, l);
-    step_batch<Twist, Breakable>(B, hist, nlanes, uniform, pairing_, dt);
+    gather(first, nlanes);
+    step_batch<Plane, Breakable>(B, records_at_, hist, nlanes, uniform, pairing_, dt);
     for (int l = 0; l < nlanes; l++) {
-      const int n = first + l, a = B.a[l], b = B.b[l];
+      const int n = first + l, a = B.pairs[2 * l], b = B.pairs[2 * l + 1];
       const int mode = int(B.res[MODE][l]);
       if (Breakable && mode != INTACT) {
         broken_.push_back(n);
@@ -372,11 +525,13 @@ void BondIce::compute_bonds()
         if (log_events_) log_event(l);
         continue;   // removed with all its forces and moments in the step it breaks
       }
-      for (int k = 0; k < 3; k++) {
-        f[a][k] += B.res[FI + k][l];
-        f[b][k] -= B.res[FI + k][l];
-        torque[a][k] += B.res[TI + k][l];
-        torque[b][k] += B.res[TJ + k][l];
+      for (int k = 0; k < (Plane ? 2 : 3); k++) {
+        f[3 * a + k] += B.res[FI + k][l];
+        f[3 * b + k] -= B.res[FI + k][l];
+      }
+      for (int k = Plane ? 2 : 0; k < 3; k++) {
+        torque[3 * a + k] += B.res[TI + k][l];
+        torque[3 * b + k] += B.res[TJ + k][l];
       }
       if (evflag) {
         const double d = B.res[LENGTH][l];
@@ -403,8 +558,8 @@ double BondIce::lane_energy(int n, int l) const
 {
   const Batch &B = *batch_;
   const History h = row_history(n);
-  return IceBond::energy(coeffs_[neighbor->bondlist[n][2]], pairing_, Section(B.kin[RI][l], B.kin[RJ][l]),
-                         B.res[FN][l], h);
+  return IceBond::energy(coeffs_[neighbor->bondlist[n][2]], pairing_,
+                         Section(atom->radius[hist_->pair(n)[0]], atom->radius[hist_->pair(n)[1]]), B.res[FN][l], h);
 }
 
 // The break of the bond in lane l, for fix ice/breaks and dump ice/bond/vtk.
@@ -414,13 +569,14 @@ void BondIce::log_event(int l)
   IceBreakEvent e;
   e.step = update->ntimestep;
   e.time = update->get_cur_time();
-  e.tag_i = atom->tag[B.a[l]];
-  e.tag_j = atom->tag[B.b[l]];
-  const double ci = contact_offset(B.res[LENGTH][l], B.kin[RI][l], B.kin[RJ][l]);
+  const int a = B.pairs[2 * l], b = B.pairs[2 * l + 1];
+  e.tag_i = atom->tag[a];
+  e.tag_j = atom->tag[b];
+  const double ci = contact_offset(B.res[LENGTH][l], atom->radius[a], atom->radius[b]);
   for (int k = 0; k < 3; k++) {
     e.n[k] = B.res[AXIS + k][l];
-    e.xi[k] = B.kin[XI + k][l];
-    e.xj[k] = B.kin[XJ + k][l];
+    e.xi[k] = atom->x[a][k];
+    e.xj[k] = atom->x[b][k];
     e.x[k] = e.xi[k] + ci * e.n[k];
   }
   e.mode = int(B.res[MODE][l]);
@@ -432,23 +588,22 @@ void BondIce::log_event(int l)
 void BondIce::bond_values(int n, IceBondValues &out)
 {
   hist_->rows();
-  gather(n, 0);
-  const Batch &B = *batch_;
+  const int a = hist_->pair(n)[0], b = hist_->pair(n)[1];
   Kinematics p;
-  p.xi = lane_vec(B.kin, XI, 0);
-  p.xj = lane_vec(B.kin, XJ, 0);
-  p.vi = lane_vec(B.kin, VI, 0);
-  p.vj = lane_vec(B.kin, VJ, 0);
-  p.wi = lane_vec(B.kin, WI, 0);
-  p.wj = lane_vec(B.kin, WJ, 0);
-  p.ri = B.kin[RI][0];
-  p.rj = B.kin[RJ][0];
+  p.xi = atom_vec(atom->x, a);
+  p.xj = atom_vec(atom->x, b);
+  p.vi = atom_vec(atom->v, a);
+  p.vj = atom_vec(atom->v, b);
+  p.wi = atom_vec(atom->omega, a);
+  p.wj = atom_vec(atom->omega, b);
+  p.ri = atom->radius[a];
+  p.rj = atom->radius[b];
   History h = row_history(n);
   const int type = neighbor->bondlist[n][2];
   Result r;
-  step<true, false>(coeffs_[type], pairing_, p, 0.0, h, r);   // no increment: the state now
-  out.tag_i = atom->tag[B.a[0]];
-  out.tag_j = atom->tag[B.b[0]];
+  step<false>(coeffs_[type], pairing_, p, 0.0, h, r);   // no increment: the state now
+  out.tag_i = atom->tag[a];
+  out.tag_j = atom->tag[b];
   out.type = type;
   for (int k = 0; k < 3; k++) {
     out.xi[k] = p.xi[k];
@@ -560,5 +715,5 @@ double BondIce::single(int, double, int, int, double &)
 
 double BondIce::memory_usage()
 {
-  return Bond::memory_usage() + sizeof(Batch);
+  return Bond::memory_usage() + sizeof(Batch) + records_.capacity() * sizeof(double);
 }

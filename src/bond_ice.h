@@ -66,7 +66,7 @@ class BondIce : public Bond {
 
  protected:
   int pairing_;          // IceBond::SEED or IceBond::POTYONDY
-  bool quasi2d_;         // leave out twist (single layer in x-y)
+  bool quasi2d_;         // a single layer in x-y: IceBond::step_plane
   bool breakable_;       // evaluate Eqs. 9-10 and break bonds
   int seed_;             // for per-bond random strengths
   std::vector<IceBond::Coeffs> coeffs_;
@@ -79,12 +79,16 @@ class BondIce : public Bond {
 
   void allocate();
   IceBond::Batch *batch_;         // the force loop's working rows (bond_ice.cpp)
-  void gather(int n, int lane);
+  std::vector<double> records_;   // the atoms' kinematics this step (bond_ice.cpp)
+  double *records_at_;            // its first record, 64-byte aligned
+  template <bool Plane> void pack_records();
+  void gather(int first, int nlanes);
+  void setup_bonds();
   void log_event(int lane);
   IceBond::History row_history(int n) const;
   double lane_energy(int n, int lane) const;
   double released_;               // elastic energy of this rank's bonds broken this step
-  template <bool Twist, bool Breakable> void compute_bonds();
+  template <bool Plane, bool Breakable> void compute_bonds();
   void remove_broken();
   void ev_tally_xyz(int, int, double, const double *, const double *);
 };

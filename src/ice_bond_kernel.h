@@ -97,16 +97,18 @@ template <typename T> struct KinematicsT {
 };
 typedef KinematicsT<double> Kinematics;
 
-// What one step of the bond gives.
-template <typename T> struct ResultT {
-  Vec3<T> fi;      // force on i (j gets -fi)
-  Vec3<T> ti, tj;  // torques on i and j
-  Vec3<T> n;       // unit bond axis, i to j
+// What one step of the bond gives, in space or in the plane.
+template <typename T> struct OutcomeT {
   T d;             // current length
   T fn;            // F_b^n, compression positive (Eq. 4)
   T sigma;         // Eq. 9
   T tau;           // Eq. 10
   T mode;          // INTACT, TENSILE or SHEAR
+};
+template <typename T> struct ResultT : OutcomeT<T> {
+  Vec3<T> fi;      // force on i (j gets -fi)
+  Vec3<T> ti, tj;  // torques on i and j
+  Vec3<T> n;       // unit bond axis, i to j
 };
 typedef ResultT<double> Result;
 
@@ -152,6 +154,21 @@ inline void stresses(const SectionT<T> &sec, const T &fn, const HistoryT<T> &h, 
   tau = length(h.fs) * sec.invA + fabs(h.mt) * sec.R_over_J;     // Eq. 10
 }
 
+// The outcome of a step: length, normal force, and for a breakable bond Eqs. 9-10 against its
+// strength (a bond that is not breakable reports sigma = tau = 0).
+template <bool Breakable, typename T>
+inline void judge(const CoeffsT<T> &c, const T &strength, const T &d, const T &fn, const T &sigma, const T &tau,
+                  OutcomeT<T> &out)
+{
+  out.d = d;
+  out.fn = fn;
+  out.sigma = Breakable ? sigma : T(0.0);
+  out.tau = Breakable ? tau : T(0.0);
+  out.mode = Breakable ? select(sigma > c.sigma_max * strength, T(TENSILE),
+                                select(tau > c.tau_max * strength, T(SHEAR), T(INTACT)))
+                       : T(INTACT);
+}
+
 // Elastic energy stored in the bond (normal, shear, bending and twisting springs).
 inline double energy(const Coeffs &c, int pairing, const Section &sec, double fn, const History &h)
 {
@@ -161,9 +178,8 @@ inline double energy(const Coeffs &c, int pairing, const Section &sec, double fn
          0.5 * h.mb.squaredNorm() / (kb * sec.I) + 0.5 * h.mt * h.mt / (kt * sec.J);
 }
 
-// One step of the ice bond. Twist = false leaves out the twisting moment (quasi-2D: a single
-// layer moving in x-y and rotating about z has no twist). Breakable = false skips Eqs. 9-10.
-template <bool Twist, bool Breakable, typename T>
+// One step of the ice bond. Breakable = false skips Eqs. 9-10.
+template <bool Breakable, typename T>
 inline void step(const CoeffsT<T> &c, int pairing, const KinematicsT<T> &p, double dt, HistoryT<T> &h,
                  ResultT<T> &out)
 {
@@ -191,24 +207,90 @@ inline void step(const CoeffsT<T> &c, int pairing, const KinematicsT<T> &p, doub
   rotate_to_axis(h.mb, n);
   const T wn = dot(wrel, n);
   h.mb -= T(kb * sec.I * dt) * (wrel - wn * n);
-  if (Twist) h.mt -= kt * sec.J * dt * wn;
+  h.mt -= kt * sec.J * dt * wn;
 
+  T sigma(0.0), tau(0.0);
+  if (Breakable) stresses(sec, fn, h, sigma, tau);
+  judge<Breakable>(c, h.strength, d, fn, sigma, tau, out);
   out.n = n;
-  out.d = d;
-  out.fn = fn;
-  out.mode = T(INTACT);
-  out.sigma = out.tau = T(0.0);
-  if (Breakable) {
-    stresses(sec, fn, h, out.sigma, out.tau);
-    out.mode = select(out.sigma > c.sigma_max * h.strength, T(TENSILE),
-                      select(out.tau > c.tau_max * h.strength, T(SHEAR), T(INTACT)));
-  }
 
   const Vec3<T> fj = fn * n + h.fs;
   out.fi = -fj;
   const Vec3<T> mj = h.mb + h.mt * n;
   out.ti = ci * n.cross(out.fi) - mj;
   out.tj = cj * n.cross(out.fi) + mj;
+}
+
+// Quasi-2D (a single layer moving in x-y and spinning about z): a bond in the plane has its
+// shear force in the plane, normal to the axis n, and its bending moment about z; it has no
+// twist. With t = e_z x n, the spin w e_z moves the contact point by (w e_z) x n = w t, and
+// n x t = e_z. The history keeps step()'s layout (fs = F^s t, mb = M^s e_z, mt = 0), so output,
+// energy and restart files read it alike.
+template <typename T> using Vec2 = Eigen::Matrix<T, 2, 1>;
+
+template <typename T> struct PlaneKinematicsT {
+  Vec2<T> xi, xj, vi, vj;
+  T wi, wj;   // spins about z
+  T ri, rj;
+};
+typedef PlaneKinematicsT<double> PlaneKinematics;
+
+template <typename T> struct PlaneHistoryT {
+  T r0;
+  Vec2<T> fs;   // shear force on j, in the plane                   (Eq. 6)
+  T mb;         // bending moment on j, about z                      (Eq. 7)
+  T strength;
+};
+typedef PlaneHistoryT<double> PlaneHistory;
+
+template <typename T> struct PlaneResultT : OutcomeT<T> {
+  Vec2<T> fi;   // force on i (j gets -fi)
+  T ti, tj;     // torques about z on i and j
+  Vec2<T> n;
+};
+typedef PlaneResultT<double> PlaneResult;
+
+template <typename T> inline T dot2(const Vec2<T> &a, const Vec2<T> &b) { return a[0] * b[0] + a[1] * b[1]; }
+
+// One step of a bond in the x-y plane: step() for a planar state, with the shear force kept as
+// its component F^s along t. step()'s rotate_to_axis becomes F^s = sign(fs . t) |fs|, the
+// shear rate of the contact point (v_j - v_i) . t - (c_i w_i + c_j w_j), and the torques
+// n x F_i - M = -c_i F^s - M^s on i, -c_j F^s + M^s on j.
+template <bool Breakable, typename T>
+inline void step_plane(const CoeffsT<T> &c, int pairing, const PlaneKinematicsT<T> &p, double dt,
+                       PlaneHistoryT<T> &h, PlaneResultT<T> &out)
+{
+  using std::sqrt;
+  using std::fabs;
+  const SectionT<T> sec(p.ri, p.rj);
+  const Vec2<T> del = p.xj - p.xi;
+  const T d = sqrt(dot2(del, del));
+  const Vec2<T> n = del * T(1.0 / d);
+  const Vec2<T> t(-n[1], n[0]);
+  h.r0 = select(h.r0 == 0.0, d, h.r0);  // a new bond carries no load
+
+  const T fn = c.kn * sec.A * (h.r0 - d);                                   // Eq. 4
+
+  const T ci = contact_offset(d, p.ri, p.rj);
+  const T cj = d - ci;
+  const T along = dot2(h.fs, t), mag = sqrt(dot2(h.fs, h.fs));
+  T fs = select(along > 0.0, mag, select(along < 0.0, -mag, T(0.0)));       // onto the new axis
+  fs -= T(c.ks * sec.A * dt) * (dot2(Vec2<T>(p.vj - p.vi), t) - (ci * p.wi + cj * p.wj));   // Eqs. 5-6
+  h.fs = fs * t;
+
+  const T kb = (pairing == SEED) ? c.ks : c.kn;
+  h.mb -= T(kb * sec.I * dt) * (p.wj - p.wi);                               // Eq. 7
+
+  T sigma(0.0), tau(0.0);
+  if (Breakable) {
+    sigma = -fn * sec.invA + fabs(h.mb) * sec.R_over_I;                     // Eq. 9
+    tau = fabs(fs) * sec.invA;                                              // Eq. 10
+  }
+  judge<Breakable>(c, h.strength, d, fn, sigma, tau, out);
+  out.n = n;
+  out.fi = -(fn * n + fs * t);
+  out.ti = -ci * fs - h.mb;
+  out.tj = -cj * fs + h.mb;
 }
 
 // Linear response of the bond (plus, optionally, a touching contact's springs kcn, kcs) to small

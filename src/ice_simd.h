@@ -56,6 +56,24 @@ inline Pack sqrt(const Pack &a)
 inline Pack abs(const Pack &a) { return select(a < Pack(0.0), -a, a); }
 inline Pack fabs(const Pack &a) { return abs(a); }
 
+// Four rows of LANES doubles into LANES Packs by column: out[c].v[l] = row l's c-th double.
+// The rows need no alignment.
+inline void transpose(const double *r0, const double *r1, const double *r2, const double *r3, Pack out[LANES])
+{
+  typedef double Unaligned __attribute__((vector_size(LANES * sizeof(double)), aligned(sizeof(double))));
+  typedef long long Index __attribute__((vector_size(LANES * sizeof(double))));
+  const Doubles a = *reinterpret_cast<const Unaligned *>(r0), b = *reinterpret_cast<const Unaligned *>(r1);
+  const Doubles c = *reinterpret_cast<const Unaligned *>(r2), d = *reinterpret_cast<const Unaligned *>(r3);
+  const Doubles t0 = __builtin_shuffle(a, b, Index{0, 4, 2, 6});   // a0 b0 a2 b2
+  const Doubles t1 = __builtin_shuffle(a, b, Index{1, 5, 3, 7});   // a1 b1 a3 b3
+  const Doubles t2 = __builtin_shuffle(c, d, Index{0, 4, 2, 6});
+  const Doubles t3 = __builtin_shuffle(c, d, Index{1, 5, 3, 7});
+  out[0].v = __builtin_shuffle(t0, t2, Index{0, 1, 4, 5});
+  out[1].v = __builtin_shuffle(t1, t3, Index{0, 1, 4, 5});
+  out[2].v = __builtin_shuffle(t0, t2, Index{2, 3, 6, 7});
+  out[3].v = __builtin_shuffle(t1, t3, Index{2, 3, 6, 7});
+}
+
 }  // namespace IceSimd
 
 namespace IceBond {

@@ -37,7 +37,7 @@ TEST(IceBondKernel, NewBondCarriesNoLoad)
   p.xj = Vec(0.0731, 0.02, -0.01);
   History h = fresh();
   Result r;
-  step<true, true>(kSeed, SEED, p, 1e-5, h, r);
+  step<true>(kSeed, SEED, p, 1e-5, h, r);
   EXPECT_DOUBLE_EQ(h.r0, p.xj.norm());
   EXPECT_EQ(r.fi.norm(), 0.0);
   EXPECT_EQ(r.mode, INTACT);
@@ -65,7 +65,7 @@ TEST(IceBondKernel, RigidMotionLeavesTheBondUnloaded)
   p.wi = p.wj = w;
   History h = fresh();
   Result r;
-  step<true, true>(kSeed, SEED, p, 1e-5, h, r);
+  step<true>(kSeed, SEED, p, 1e-5, h, r);
   EXPECT_NEAR(h.fs.norm(), 0.0, 1e-9);
   EXPECT_EQ(h.mb.norm(), 0.0);
   EXPECT_EQ(h.mt, 0.0);
@@ -84,7 +84,7 @@ TEST(IceBondKernel, ForcesAndTorquesBalance)
   History h = fresh();
   h.r0 = 0.1;
   Result r;
-  for (int k = 0; k < 5; k++) step<true, false>(kSeed, SEED, p, 1e-5, h, r);
+  for (int k = 0; k < 5; k++) step<false>(kSeed, SEED, p, 1e-5, h, r);
   const Vec fj = -r.fi;
   const Vec moment = p.xi.cross(r.fi) + p.xj.cross(fj) + r.ti + r.tj;
   EXPECT_LT(moment.norm(), 1e-9 * r.fi.norm());
@@ -108,11 +108,11 @@ TEST(IceBondKernel, CompressionIsNotTension)
   h.r0 = 0.1;
   p.xj = Vec(0.1 - 2.0 * kSeed.sigma_max / kSeed.kn, 0.0, 0.0);
   Result r;
-  step<true, true>(kSeed, SEED, p, 1e-5, h, r);
+  step<true>(kSeed, SEED, p, 1e-5, h, r);
   EXPECT_LT(r.sigma, 0.0);
   EXPECT_EQ(r.mode, INTACT);
   p.xj = Vec(0.1 + 2.0 * kSeed.sigma_max / kSeed.kn, 0.0, 0.0);
-  step<true, true>(kSeed, SEED, p, 1e-5, h, r);
+  step<true>(kSeed, SEED, p, 1e-5, h, r);
   EXPECT_EQ(r.mode, TENSILE);
   EXPECT_NEAR(r.sigma, 2.0 * kSeed.sigma_max, 1e-6 * kSeed.sigma_max);
 }
@@ -128,7 +128,7 @@ TEST(IceBondKernel, ElasticEnergyOfEachMode)
   h.mt = 3.0;
   p.xj = Vec(0.1 + 1e-6, 0.0, 0.0);
   Result r;
-  step<true, false>(kSeed, SEED, p, 0.0, h, r);
+  step<false>(kSeed, SEED, p, 0.0, h, r);
   const double fn = kSeed.kn * s.A * 1e-6;
   EXPECT_NEAR(r.fn, -fn, 1e-9 * fn);
   const double e = 0.5 * fn * fn / (kSeed.kn * s.A) + 0.5 * 1e4 / (kSeed.ks * s.A) +
@@ -136,14 +136,88 @@ TEST(IceBondKernel, ElasticEnergyOfEachMode)
   EXPECT_NEAR(energy(kSeed, SEED, s, r.fn, h), e, 1e-10 * e);   // round-off of the axis re-projection
 }
 
-TEST(IceBondKernel, QuasiTwoDLeavesTwistOut)
+namespace {
+
+// a random pair in the x-y plane, moving in it and spinning about z, loaded in shear and bending
+PlaneKinematics planar_pair(std::mt19937 &gen, PlaneHistory &h)
 {
-  Kinematics p = touching_pair();
-  p.wj = Vec(1.0, 0.0, 0.0);
-  History h = fresh();
-  Result r;
-  step<false, true>(kSeed, SEED, p, 1e-5, h, r);
-  EXPECT_EQ(h.mt, 0.0);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  PlaneKinematics p;
+  p.xi = Eigen::Vector2d(u(gen), u(gen)) * 0.01;
+  const double phi = M_PI * u(gen), d = 0.1 + 0.005 * u(gen);
+  p.xj = p.xi + d * Eigen::Vector2d(std::cos(phi), std::sin(phi));
+  p.vi = Eigen::Vector2d(u(gen), u(gen)) * 0.1;
+  p.vj = Eigen::Vector2d(u(gen), u(gen)) * 0.1;
+  p.wi = u(gen);
+  p.wj = u(gen);
+  p.ri = 0.05 + 0.01 * u(gen);
+  p.rj = 0.05 + 0.01 * u(gen);
+  h.r0 = d * (1.0 + 1e-5 * u(gen));
+  h.fs = Eigen::Vector2d(u(gen), u(gen)) * 1e4;
+  h.mb = 100.0 * u(gen);
+  h.strength = 1.0 + 0.5 * u(gen);
+  return p;
+}
+
+Vec in_space(const Eigen::Vector2d &v) { return Vec(v[0], v[1], 0.0); }
+
+}  // namespace
+
+TEST(IceBondKernel, PlaneStepIsTheStepOfAPlanarState)
+{
+  // step_plane (quasi2d) against the full step on the same state embedded in 3D, over steps
+  // that move and turn the pair: equal to round-off, and the full step leaves no twist and no
+  // out-of-plane force, torque or history
+  std::mt19937 gen(7);
+  const Coeffs c = {kSeed.kn, kSeed.ks, 1e6, 1e6};   // weak: some bonds break
+  int broken = 0;
+  for (int trial = 0; trial < 200; trial++) {
+    PlaneHistory h2;
+    PlaneKinematics p2 = planar_pair(gen, h2);
+    History h3 = fresh();
+    h3.r0 = h2.r0;
+    h3.fs = in_space(h2.fs);
+    h3.mb = Vec(0.0, 0.0, h2.mb);
+    h3.strength = h2.strength;
+    const double dt = 1e-5;
+    for (int k = 0; k < 20; k++) {
+      Kinematics p3;
+      p3.xi = in_space(p2.xi);
+      p3.xj = in_space(p2.xj);
+      p3.vi = in_space(p2.vi);
+      p3.vj = in_space(p2.vj);
+      p3.wi = Vec(0.0, 0.0, p2.wi);
+      p3.wj = Vec(0.0, 0.0, p2.wj);
+      p3.ri = p2.ri;
+      p3.rj = p2.rj;
+      PlaneResult r2;
+      Result r3;
+      step_plane<true>(c, SEED, p2, dt, h2, r2);
+      step<true>(c, SEED, p3, dt, h3, r3);
+      const double fscale = 1e-12 * (std::fabs(r3.fn) + h3.fs.norm() + 1.0);
+      const double tscale = 1e-12 * (0.1 * h3.fs.norm() + h3.mb.norm() + 1.0);
+      ASSERT_NEAR((in_space(r2.fi) - r3.fi).norm(), 0.0, fscale);
+      ASSERT_NEAR((in_space(h2.fs) - h3.fs).norm(), 0.0, fscale);
+      ASSERT_NEAR(r2.ti, r3.ti[2], tscale);
+      ASSERT_NEAR(r2.tj, r3.tj[2], tscale);
+      ASSERT_NEAR(h2.mb, h3.mb[2], tscale);
+      ASSERT_EQ(h3.mt, 0.0);
+      ASSERT_EQ(r3.fi[2], 0.0);
+      ASSERT_EQ(r3.ti[0], 0.0);
+      ASSERT_EQ(r3.tj[1], 0.0);
+      ASSERT_NEAR(r2.sigma, r3.sigma, 1e-12 * std::fabs(r3.sigma) + 1e-6);
+      ASSERT_NEAR(r2.tau, r3.tau, 1e-12 * std::fabs(r3.tau) + 1e-6);
+      ASSERT_EQ(r2.mode, r3.mode);
+      if (r3.mode != INTACT) {
+        broken++;
+        break;
+      }
+      p2.xi += dt * p2.vi;   // move and turn the pair
+      p2.xj += dt * p2.vj;
+    }
+  }
+  EXPECT_GT(broken, 0);
+  EXPECT_LT(broken, 200);
 }
 
 TEST(IceBondKernel, LinearResponseIsSymmetricAndMatchesTheStep)
@@ -171,7 +245,7 @@ TEST(IceBondKernel, LinearResponseIsSymmetricAndMatchesTheStep)
   History h = fresh();
   h.r0 = 0.11;
   Result r;
-  step<true, false>(kSeed, SEED, p, 1e-6, h, r);
+  step<false>(kSeed, SEED, p, 1e-6, h, r);
   Vec f, ti, tj;
   linear_response(kSeed, SEED, sec, n, ci, cj, 0.0, 0.0, Vec::Zero(), Vec::Zero(), 1e-6 * p.vj,
                   Vec::Zero(), f, ti, tj);
@@ -182,7 +256,7 @@ namespace {
 
 // the kernel on LANES bonds at once (IceSimd::Pack, the engine's force loop) against the same
 // bonds one at a time (double): every result, bit for bit
-template <bool Twist, bool Breakable> void expect_lanes_match_scalar(unsigned seed)
+template <bool Breakable> void expect_lanes_match_scalar(unsigned seed)
 {
   using LAMMPS_NS::IceSimd::Pack;
   using LAMMPS_NS::IceSimd::LANES;
@@ -224,11 +298,11 @@ template <bool Twist, bool Breakable> void expect_lanes_match_scalar(unsigned se
       H.r0.v[l] = h[l].r0;
       H.mt.v[l] = h[l].mt;
       H.strength.v[l] = h[l].strength;
-      step<Twist, Breakable>(c, SEED, p[l], 1e-5, h[l], r[l]);
+      step<Breakable>(c, SEED, p[l], 1e-5, h[l], r[l]);
     }
     const CoeffsT<Pack> C = {c.kn, c.ks, c.sigma_max, c.tau_max};
     ResultT<Pack> R;
-    step<Twist, Breakable>(C, SEED, P, 1e-5, H, R);
+    step<Breakable>(C, SEED, P, 1e-5, H, R);
     for (int l = 0; l < LANES; l++) {
       for (int k = 0; k < 3; k++) {
         ASSERT_EQ(H.fs[k].v[l], h[l].fs[k]);
@@ -246,11 +320,62 @@ template <bool Twist, bool Breakable> void expect_lanes_match_scalar(unsigned se
   }
 }
 
+// the plane kernel on LANES bonds at once against one at a time: bit for bit
+void expect_plane_lanes_match_scalar(unsigned seed)
+{
+  using LAMMPS_NS::IceSimd::Pack;
+  using LAMMPS_NS::IceSimd::LANES;
+  std::mt19937 gen(seed);
+  const Coeffs c = {kSeed.kn, kSeed.ks, 1e6, 1e6};
+  for (int trial = 0; trial < 2000; trial++) {
+    PlaneKinematicsT<Pack> P;
+    PlaneHistoryT<Pack> H;
+    PlaneKinematics p[LANES];
+    PlaneHistory h[LANES];
+    PlaneResult r[LANES];
+    for (int l = 0; l < LANES; l++) {
+      p[l] = planar_pair(gen, h[l]);
+      if (trial % 5 == 0) h[l].r0 = 0.0;   // some new bonds
+      for (int k = 0; k < 2; k++) {
+        P.xi[k].v[l] = p[l].xi[k];
+        P.xj[k].v[l] = p[l].xj[k];
+        P.vi[k].v[l] = p[l].vi[k];
+        P.vj[k].v[l] = p[l].vj[k];
+        H.fs[k].v[l] = h[l].fs[k];
+      }
+      P.wi.v[l] = p[l].wi;
+      P.wj.v[l] = p[l].wj;
+      P.ri.v[l] = p[l].ri;
+      P.rj.v[l] = p[l].rj;
+      H.r0.v[l] = h[l].r0;
+      H.mb.v[l] = h[l].mb;
+      H.strength.v[l] = h[l].strength;
+      step_plane<true>(c, SEED, p[l], 1e-5, h[l], r[l]);
+    }
+    const CoeffsT<Pack> C = {c.kn, c.ks, c.sigma_max, c.tau_max};
+    PlaneResultT<Pack> R;
+    step_plane<true>(C, SEED, P, 1e-5, H, R);
+    for (int l = 0; l < LANES; l++) {
+      for (int k = 0; k < 2; k++) {
+        ASSERT_EQ(H.fs[k].v[l], h[l].fs[k]);
+        ASSERT_EQ(R.fi[k].v[l], r[l].fi[k]);
+      }
+      ASSERT_EQ(H.r0.v[l], h[l].r0);
+      ASSERT_EQ(H.mb.v[l], h[l].mb);
+      ASSERT_EQ(R.ti.v[l], r[l].ti);
+      ASSERT_EQ(R.tj.v[l], r[l].tj);
+      ASSERT_EQ(R.sigma.v[l], r[l].sigma);
+      ASSERT_EQ(R.tau.v[l], r[l].tau);
+      ASSERT_EQ(R.mode.v[l], r[l].mode);
+    }
+  }
+}
+
 }  // namespace
 
 TEST(IceBondKernel, SimdLanesMatchTheScalarKernel)
 {
-  expect_lanes_match_scalar<true, true>(1);
-  expect_lanes_match_scalar<false, true>(2);
-  expect_lanes_match_scalar<true, false>(3);
+  expect_lanes_match_scalar<true>(1);
+  expect_lanes_match_scalar<false>(3);
+  expect_plane_lanes_match_scalar(2);
 }
