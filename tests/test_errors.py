@@ -100,3 +100,10 @@ crowd = BASE.replace("create_atoms 1 single -0.05 0 0\ncreate_atoms 1 single 0.0
 rc, out = run(crowd)
 lmp.check(rc != 0 and "atom 1 would get more than 16 bonds" in out,
           "an atom past its bond capacity stops create_ice_bonds, naming the atom")
+
+# quasi2d: a bond out of the x-y plane stops the run at its start, naming the atoms
+tilted = BASE.replace("create_atoms 1 single 0.05 0 0", "create_atoms 1 single 0.0499 0 0.003").replace(
+    "bond_style ice\n", "bond_style ice quasi2d yes\nfix flat all ice/2d\n")
+rc, out = run(tilted)
+lmp.check(rc != 0 and "the bond of atoms 1 and 2 is not in the x-y plane" in out,
+          "a quasi2d bond out of the x-y plane stops the run" + ("" if rc else ":\n" + out[-800:]))
