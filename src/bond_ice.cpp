@@ -496,7 +496,7 @@ void BondIce::setup_bonds()
 template <bool Plane, bool Breakable>
 void BondIce::compute_bonds()
 {
-  double *f = atom->f[0], *torque = atom->torque[0];   // contiguous, as in gather()
+  double *f = atom->f[0], *torque = atom->torque[0];   // the engine's arrays: f[i] = f[0] + 3 i
   const int nbondlist = neighbor->nbondlist;
   // setup() re-evaluates forces at an unchanged state: no increment then, so a run split in
   // two (or continued from a restart) follows the same path as one run
@@ -509,7 +509,7 @@ void BondIce::compute_bonds()
   Batch &B = *batch_;
   double *rows = hist_->rows();
   hist_->rows_changed();
-  pack_records<Plane>();
+  if (nbondlist > 0) pack_records<Plane>();
   for (int first = 0; first < nbondlist; first += W) {
     const int nlanes = std::min(int(W), nbondlist - first);
     double (*hist)[W] = reinterpret_cast<double (*)[W]>(rows + (size_t) first * NHISTORY);
