@@ -109,6 +109,11 @@ E: Incorrect args for bond coefficients: bond_coeff N ...
 bond_coeff for style ice takes 'kn ks sigma_max tau_max' or 'youngs E D', each with optional
 keywords; the message names the bad one.
 
+E: Bond style ice quasi2d yes: the bond of atoms I and J is not in the x-y plane ...
+
+quasi2d steps bonds in the x-y plane; both atoms of every bond must have the same z (a single
+layer, kept in the plane by fix ice/2d).
+
 E: Bond style ice requires ...
 
 A prerequisite is missing: atom_style hybrid granular molecular, newton_bond on, or
