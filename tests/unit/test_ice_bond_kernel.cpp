@@ -254,12 +254,34 @@ TEST(IceBondKernel, LinearResponseIsSymmetricAndMatchesTheStep)
 
 namespace {
 
+using LAMMPS_NS::IceSimd::Pack;
+using LAMMPS_NS::IceSimd::LANES;
+
+// lane l of a pack, or of each component of a vector of packs: set from one bond's value, or
+// compared with it bit for bit
+void set_lane(Pack &P, int l, double v) { P.v[l] = v; }
+template <int N> void set_lane(Eigen::Matrix<Pack, N, 1> &P, int l, const Eigen::Matrix<double, N, 1> &v)
+{
+  for (int k = 0; k < N; k++) P[k].v[l] = v[k];
+}
+void expect_lane(const Pack &P, int l, double v) { EXPECT_EQ(P.v[l], v); }
+template <int N> void expect_lane(const Eigen::Matrix<Pack, N, 1> &P, int l, const Eigen::Matrix<double, N, 1> &v)
+{
+  for (int k = 0; k < N; k++) EXPECT_EQ(P[k].v[l], v[k]);
+}
+void expect_outcome_lane(const OutcomeT<Pack> &R, int l, const OutcomeT<double> &r)
+{
+  expect_lane(R.d, l, r.d);
+  expect_lane(R.fn, l, r.fn);
+  expect_lane(R.sigma, l, r.sigma);
+  expect_lane(R.tau, l, r.tau);
+  expect_lane(R.mode, l, r.mode);
+}
+
 // the kernel on LANES bonds at once (IceSimd::Pack, the engine's force loop) against the same
 // bonds one at a time (double): every result, bit for bit
 template <bool Breakable> void expect_lanes_match_scalar(unsigned seed)
 {
-  using LAMMPS_NS::IceSimd::Pack;
-  using LAMMPS_NS::IceSimd::LANES;
   std::mt19937 gen(seed);
   std::uniform_real_distribution<double> u(-1.0, 1.0);
   const Coeffs c = {kSeed.kn, kSeed.ks, 1e5, 1e5};   // weak: some lanes break
@@ -283,39 +305,21 @@ template <bool Breakable> void expect_lanes_match_scalar(unsigned seed)
       h[l].mb = Vec(u(gen), u(gen), u(gen)) * 1e3;
       h[l].mt = 1e3 * u(gen);
       h[l].strength = 1.0 + 0.5 * u(gen);
-      for (int k = 0; k < 3; k++) {
-        P.xi[k].v[l] = p[l].xi[k];
-        P.xj[k].v[l] = p[l].xj[k];
-        P.vi[k].v[l] = p[l].vi[k];
-        P.vj[k].v[l] = p[l].vj[k];
-        P.wi[k].v[l] = p[l].wi[k];
-        P.wj[k].v[l] = p[l].wj[k];
-        H.fs[k].v[l] = h[l].fs[k];
-        H.mb[k].v[l] = h[l].mb[k];
-      }
-      P.ri.v[l] = p[l].ri;
-      P.rj.v[l] = p[l].rj;
-      H.r0.v[l] = h[l].r0;
-      H.mt.v[l] = h[l].mt;
-      H.strength.v[l] = h[l].strength;
+      set_lane(P.xi, l, p[l].xi), set_lane(P.xj, l, p[l].xj), set_lane(P.vi, l, p[l].vi);
+      set_lane(P.vj, l, p[l].vj), set_lane(P.wi, l, p[l].wi), set_lane(P.wj, l, p[l].wj);
+      set_lane(P.ri, l, p[l].ri), set_lane(P.rj, l, p[l].rj);
+      set_lane(H.r0, l, h[l].r0), set_lane(H.fs, l, h[l].fs), set_lane(H.mb, l, h[l].mb);
+      set_lane(H.mt, l, h[l].mt), set_lane(H.strength, l, h[l].strength);
       step<Breakable>(c, SEED, p[l], 1e-5, h[l], r[l]);
     }
     const CoeffsT<Pack> C = {c.kn, c.ks, c.sigma_max, c.tau_max};
     ResultT<Pack> R;
     step<Breakable>(C, SEED, P, 1e-5, H, R);
     for (int l = 0; l < LANES; l++) {
-      for (int k = 0; k < 3; k++) {
-        ASSERT_EQ(H.fs[k].v[l], h[l].fs[k]);
-        ASSERT_EQ(H.mb[k].v[l], h[l].mb[k]);
-        ASSERT_EQ(R.fi[k].v[l], r[l].fi[k]);
-        ASSERT_EQ(R.ti[k].v[l], r[l].ti[k]);
-        ASSERT_EQ(R.tj[k].v[l], r[l].tj[k]);
-      }
-      ASSERT_EQ(H.r0.v[l], h[l].r0);
-      ASSERT_EQ(H.mt.v[l], h[l].mt);
-      ASSERT_EQ(R.sigma.v[l], r[l].sigma);
-      ASSERT_EQ(R.tau.v[l], r[l].tau);
-      ASSERT_EQ(R.mode.v[l], r[l].mode);
+      expect_lane(H.r0, l, h[l].r0), expect_lane(H.fs, l, h[l].fs), expect_lane(H.mb, l, h[l].mb);
+      expect_lane(H.mt, l, h[l].mt);
+      expect_lane(R.fi, l, r[l].fi), expect_lane(R.ti, l, r[l].ti), expect_lane(R.tj, l, r[l].tj);
+      expect_outcome_lane(R, l, r[l]);
     }
   }
 }
@@ -323,8 +327,6 @@ template <bool Breakable> void expect_lanes_match_scalar(unsigned seed)
 // the plane kernel on LANES bonds at once against one at a time: bit for bit
 void expect_plane_lanes_match_scalar(unsigned seed)
 {
-  using LAMMPS_NS::IceSimd::Pack;
-  using LAMMPS_NS::IceSimd::LANES;
   std::mt19937 gen(seed);
   const Coeffs c = {kSeed.kn, kSeed.ks, 1e6, 1e6};
   for (int trial = 0; trial < 2000; trial++) {
@@ -336,37 +338,20 @@ void expect_plane_lanes_match_scalar(unsigned seed)
     for (int l = 0; l < LANES; l++) {
       p[l] = planar_pair(gen, h[l]);
       if (trial % 5 == 0) h[l].r0 = 0.0;   // some new bonds
-      for (int k = 0; k < 2; k++) {
-        P.xi[k].v[l] = p[l].xi[k];
-        P.xj[k].v[l] = p[l].xj[k];
-        P.vi[k].v[l] = p[l].vi[k];
-        P.vj[k].v[l] = p[l].vj[k];
-        H.fs[k].v[l] = h[l].fs[k];
-      }
-      P.wi.v[l] = p[l].wi;
-      P.wj.v[l] = p[l].wj;
-      P.ri.v[l] = p[l].ri;
-      P.rj.v[l] = p[l].rj;
-      H.r0.v[l] = h[l].r0;
-      H.mb.v[l] = h[l].mb;
-      H.strength.v[l] = h[l].strength;
+      set_lane(P.xi, l, p[l].xi), set_lane(P.xj, l, p[l].xj), set_lane(P.vi, l, p[l].vi);
+      set_lane(P.vj, l, p[l].vj), set_lane(P.wi, l, p[l].wi), set_lane(P.wj, l, p[l].wj);
+      set_lane(P.ri, l, p[l].ri), set_lane(P.rj, l, p[l].rj);
+      set_lane(H.r0, l, h[l].r0), set_lane(H.fs, l, h[l].fs), set_lane(H.mb, l, h[l].mb);
+      set_lane(H.strength, l, h[l].strength);
       step_plane<true>(c, SEED, p[l], 1e-5, h[l], r[l]);
     }
     const CoeffsT<Pack> C = {c.kn, c.ks, c.sigma_max, c.tau_max};
     PlaneResultT<Pack> R;
     step_plane<true>(C, SEED, P, 1e-5, H, R);
     for (int l = 0; l < LANES; l++) {
-      for (int k = 0; k < 2; k++) {
-        ASSERT_EQ(H.fs[k].v[l], h[l].fs[k]);
-        ASSERT_EQ(R.fi[k].v[l], r[l].fi[k]);
-      }
-      ASSERT_EQ(H.r0.v[l], h[l].r0);
-      ASSERT_EQ(H.mb.v[l], h[l].mb);
-      ASSERT_EQ(R.ti.v[l], r[l].ti);
-      ASSERT_EQ(R.tj.v[l], r[l].tj);
-      ASSERT_EQ(R.sigma.v[l], r[l].sigma);
-      ASSERT_EQ(R.tau.v[l], r[l].tau);
-      ASSERT_EQ(R.mode.v[l], r[l].mode);
+      expect_lane(H.r0, l, h[l].r0), expect_lane(H.fs, l, h[l].fs), expect_lane(H.mb, l, h[l].mb);
+      expect_lane(R.fi, l, r[l].fi), expect_lane(R.ti, l, r[l].ti), expect_lane(R.tj, l, r[l].tj);
+      expect_outcome_lane(R, l, r[l]);
     }
   }
 }
