@@ -132,18 +132,18 @@ template <typename T> inline T contact_offset(const T &d, const T &ri, const T &
   return d * ri * (1.0 / (ri + rj));
 }
 
-// Keep a history vector normal to the new axis with its magnitude: the incremental force and
-// moments follow the bond as it rotates. A vector already normal to n is kept as it is.
-template <typename T> inline void rotate_to_axis(Vec3<T> &v, const Vec3<T> &n)
+// Turn v by the rotation vector theta (angle |theta| about theta / |theta|) in the Cayley form
+// v + 2 / (1 + h.h) (h x v + h x (h x v)), h = theta / 2: exactly orthogonal, and the rotation by
+// 2 atan(|theta| / 2) = |theta| (1 - |theta|^2 / 12 + ...), the midpoint rule of dv/dt = Omega x v.
+template <typename T> inline void rotate(Vec3<T> &v, const Vec3<T> &theta)
 {
-  using std::sqrt;
-  const T vn = dot(v, n);
-  const T mag2 = dot(v, v);
-  v -= vn * n;
-  const T now2 = dot(v, v);
-  const T positive = select(now2 > 0.0, now2, T(1.0));
-  v *= select(now2 > 0.0, T(sqrt(mag2 / positive)), T(1.0));
+  const Vec3<T> h = T(0.5) * theta;
+  const Vec3<T> a = h.cross(v);
+  v += (T(2.0) / (T(1.0) + dot(h, h))) * (a + h.cross(a));
 }
+
+// The part of v normal to the unit vector n.
+template <typename T> inline Vec3<T> normal_part(const Vec3<T> &v, const Vec3<T> &n) { return v - dot(v, n) * n; }
 
 // The largest normal and shear stress in the bond's cross-section.
 template <typename T>
@@ -179,10 +179,19 @@ inline double energy(const Coeffs &c, int pairing, const Section &sec, double fn
 }
 
 // One step of the ice bond. Breakable = false skips Eqs. 9-10.
+//
+// The increments are taken at the middle of the step, as the integrator's velocities and spins
+// are (velocity Verlet: the atoms have just moved by dt v), so that a rigid motion of the pair
+// about any axis loads the bond only at O(dt^2): the pair's axis at mid-step is along
+// D = x_j - x_i - dt/2 (v_j - v_i). The stored shear force and bending moment turn with the
+// pair over the step: the axis with n x dn/dt = D x (v_j - v_i) / |D|^2, the cross-section with
+// the pair's mean spin about the axis (rotate()), and what is then left along the new axis
+// (O(dt^3) per step) is taken off.
 template <bool Breakable, typename T>
 inline void step(const CoeffsT<T> &c, int pairing, const KinematicsT<T> &p, double dt, HistoryT<T> &h,
                  ResultT<T> &out)
 {
+  using std::sqrt;
   const SectionT<T> sec(p.ri, p.rj);
   const Vec3<T> del = p.xj - p.xi;
   const T d = length(del);
@@ -192,21 +201,28 @@ inline void step(const CoeffsT<T> &c, int pairing, const KinematicsT<T> &p, doub
   // normal force (Eq. 4)
   const T fn = c.kn * sec.A * (h.r0 - d);
 
-  // shear force (Eqs. 5-6): relative velocity of the contact point, normal to the axis
-  const T ci = contact_offset(d, p.ri, p.rj);
-  const T cj = d - ci;
-  rotate_to_axis(h.fs, n);
-  const Vec3<T> vrel = p.vj - p.vi - (ci * p.wi + cj * p.wj).cross(n);
-  const Vec3<T> vt = vrel - dot(vrel, n) * n;
-  h.fs -= T(c.ks * sec.A * dt) * vt;
+  // the pair at mid-step, and the turn of the bond's frame over the step
+  const Vec3<T> dv = p.vj - p.vi;
+  const Vec3<T> D = del - T(0.5 * dt) * dv;
+  const T inv_dmid = T(1.0) / sqrt(dot(D, D));
+  const Vec3<T> nm = D * inv_dmid;
+  const Vec3<T> turn = T(dt) * ((nm.cross(dv) * inv_dmid) + dot(Vec3<T>(T(0.5) * (p.wi + p.wj)), nm) * nm);
+  rotate(h.fs, turn);
+  rotate(h.mb, turn);
+
+  // shear force (Eqs. 5-6): velocity of the contact point of j relative to i's, normal to the
+  // axis; the point divides the bond in the ratio of the radii (contact_offset)
+  const T inv_rsum = T(1.0) / (p.ri + p.rj);
+  const Vec3<T> wc = (p.ri * p.wi + p.rj * p.wj) * inv_rsum;
+  const Vec3<T> vt = normal_part(Vec3<T>(dv - wc.cross(D)), nm);
+  h.fs = normal_part(Vec3<T>(h.fs - T(c.ks * sec.A * dt) * vt), n);
 
   // moments (Eqs. 7-8) from the relative rotation increment
   const T kb = (pairing == SEED) ? c.ks : c.kn;
   const T kt = (pairing == SEED) ? c.kn : c.ks;
   const Vec3<T> wrel = p.wj - p.wi;
-  rotate_to_axis(h.mb, n);
-  const T wn = dot(wrel, n);
-  h.mb -= T(kb * sec.I * dt) * (wrel - wn * n);
+  const T wn = dot(wrel, nm);
+  h.mb = normal_part(Vec3<T>(h.mb - T(kb * sec.I * dt) * (wrel - wn * nm)), n);
   h.mt -= kt * sec.J * dt * wn;
 
   T sigma(0.0), tau(0.0);
@@ -214,6 +230,7 @@ inline void step(const CoeffsT<T> &c, int pairing, const KinematicsT<T> &p, doub
   judge<Breakable>(c, h.strength, d, fn, sigma, tau, out);
   out.n = n;
 
+  const T ci = contact_offset(d, p.ri, p.rj), cj = d - ci;
   const Vec3<T> fj = fn * n + h.fs;
   out.fi = -fj;
   const Vec3<T> mj = h.mb + h.mt * n;
@@ -253,9 +270,11 @@ typedef PlaneResultT<double> PlaneResult;
 template <typename T> inline T dot2(const Vec2<T> &a, const Vec2<T> &b) { return a[0] * b[0] + a[1] * b[1]; }
 
 // One step of a bond in the x-y plane: step() for a planar state, with the shear force kept as
-// its component F^s along t. step()'s rotate_to_axis becomes F^s = sign(fs . t) |fs|, the
-// shear rate of the contact point (v_j - v_i) . t - (c_i w_i + c_j w_j), and the torques
-// n x F_i - M = -c_i F^s - M^s on i, -c_j F^s + M^s on j.
+// its component F^s along t. step()'s turn of the frame becomes F^s = sign(fs . t) |fs| (the turn
+// is about z, and exact here), its shear rate at mid-step, normal to the mid-step axis D and
+// projected onto the new one, ((v_j - v_i) . t_D - w_c |D|) (n_D . n) with w_c = (r_i w_i +
+// r_j w_j) / (r_i + r_j), i.e. (D . n) ((v_j - v_i) . (e_z x D) / |D|^2 - w_c) without a root,
+// and the torques n x F_i - M = -c_i F^s - M^s on i, -c_j F^s + M^s on j.
 template <bool Breakable, typename T>
 inline void step_plane(const CoeffsT<T> &c, int pairing, const PlaneKinematicsT<T> &p, double dt,
                        PlaneHistoryT<T> &h, PlaneResultT<T> &out)
@@ -271,11 +290,13 @@ inline void step_plane(const CoeffsT<T> &c, int pairing, const PlaneKinematicsT<
 
   const T fn = c.kn * sec.A * (h.r0 - d);                                   // Eq. 4
 
-  const T ci = contact_offset(d, p.ri, p.rj);
-  const T cj = d - ci;
+  const Vec2<T> dv = p.vj - p.vi;
+  const Vec2<T> D = del - T(0.5 * dt) * dv;                                 // the pair at mid-step
   const T along = dot2(h.fs, t), mag = sqrt(dot2(h.fs, h.fs));
   T fs = select(along > 0.0, mag, select(along < 0.0, -mag, T(0.0)));       // onto the new axis
-  fs -= T(c.ks * sec.A * dt) * (dot2(Vec2<T>(p.vj - p.vi), t) - (ci * p.wi + cj * p.wj));   // Eqs. 5-6
+  const T wc = (p.ri * p.wi + p.rj * p.wj) * (1.0 / (p.ri + p.rj));
+  const T rate = dot2(D, n) * ((D[0] * dv[1] - D[1] * dv[0]) * (1.0 / dot2(D, D)) - wc);
+  fs -= T(c.ks * sec.A * dt) * rate;                                        // Eqs. 5-6
   h.fs = fs * t;
 
   const T kb = (pairing == SEED) ? c.ks : c.kn;
@@ -288,6 +309,8 @@ inline void step_plane(const CoeffsT<T> &c, int pairing, const PlaneKinematicsT<
   }
   judge<Breakable>(c, h.strength, d, fn, sigma, tau, out);
   out.n = n;
+  const T ci = contact_offset(d, p.ri, p.rj);
+  const T cj = d - ci;
   out.fi = -(fn * n + fs * t);
   out.ti = -ci * fs - h.mb;
   out.tj = -cj * fs + h.mb;

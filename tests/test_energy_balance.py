@@ -4,8 +4,9 @@ kinetic + rotational + bond + contact energy = work of the imposed motion (fix w
 the energy released by broken bonds, but for friction and the time integration.
 
   elastic  a small floe (5.24 m, A2 = 1 mm, omega = 10 1/s, no bond breaks): at the end of the
-           preparation the residual is below 1e-8 of the energy and falls by more than 1.5x when
-           dt halves; in the travelling wave the floe's touching contacts lose energy (their
+           preparation the residual is below 1e-10 of the energy at dt and dt/2 (the bond's
+           increments at mid-step leave no first-order error: with the increments at the end of
+           the step it was 4.2e-10, halving with dt); in the travelling wave the floe's touching contacts lose energy (their
            tangential springs slip and reset): that residual is the same at dt and dt/2 (to
            5 %), physics rather than integration error; 2 ranks give the same work and balance
   fracture the same floe at A2 = 1 cm: about a third of the bonds break; the released energy is
@@ -43,10 +44,9 @@ dt = 1.24e-5
 a = balance("dt", dt=dt)
 h = balance("dt_half", dt=dt / 2)
 lmp.check(a["broken"] == 0 and a["W"] > 0, "elastic: no bond broke, the imposed motion did work (%.3e J)" % a["W"])
-lmp.check(abs(a["R_ramp"]) < 1e-8 * a["E_ramp"],
-          "end of the preparation: residual %.2e of the energy < 1e-8" % (a["R_ramp"] / a["E_ramp"]))
-lmp.check(abs(h["R_ramp"]) < abs(a["R_ramp"]) / 1.5,
-          "end of the preparation, dt/2: residual falls %.2fx (> 1.5x)" % (abs(a["R_ramp"]) / abs(h["R_ramp"])))
+lmp.check(abs(a["R_ramp"]) < 1e-10 * a["E_ramp"] and abs(h["R_ramp"]) < 1e-10 * h["E_ramp"],
+          "end of the preparation: residual %.2e (dt), %.2e (dt/2) of the energy < 1e-10"
+          % (a["R_ramp"] / a["E_ramp"], h["R_ramp"] / h["E_ramp"]))
 lmp.check(abs(a["R"] - h["R"]) < 0.05 * abs(a["R"]) and abs(a["R"]) < 0.01 * a["W"],
           "travelling wave: residual %.2e of the work at dt, %.2e at dt/2 (contact losses, not time error)"
           % (a["R"] / a["W"], h["R"] / h["W"]))

@@ -1,6 +1,8 @@
 // Unit tests of the ice bond kernel (src/ice_bond_kernel.h), free of the engine.
 #include <gtest/gtest.h>
+#include <algorithm>
 #include <random>
+#include <vector>
 #include "ice_bond_kernel.h"
 
 using namespace LAMMPS_NS::IceBond;
@@ -51,24 +53,125 @@ TEST(IceBondKernel, SectionOfUnequalSpheres)
   EXPECT_DOUBLE_EQ(s.J, 2.0 * s.I);
 }
 
+namespace {
+
+// A rigid motion x(t) = c0 + u t + R(t) s of a body that tumbles: R(t) = Rot(a t) Rot(b t), whose
+// spin a + Rot(a t) b turns in space (b = 0: a steady rotation about a).
+struct RigidMotion {
+  Vec a, b, u;
+  static Eigen::Matrix3d rot(const Vec &theta)
+  {
+    const double phi = theta.norm();
+    return phi > 0.0 ? Eigen::AngleAxisd(phi, theta / phi).toRotationMatrix() : Eigen::Matrix3d::Identity();
+  }
+  Eigen::Matrix3d R(double t) const { return rot(a * t) * rot(b * t); }
+  Vec spin(double t) const { return a + rot(a * t) * b; }
+  Vec x(const Vec &s, double t) const { return u * t + R(t) * s; }
+};
+
+// The pair of body points si, sj (sphere radii ri, rj) under the motion as velocity Verlet sees
+// it at step k of dt: the atoms at t_k, having moved by dt v, spinning at mid-step.
+Kinematics verlet_state(const RigidMotion &m, const Vec &si, const Vec &sj, double ri, double rj, int k, double dt)
+{
+  Kinematics p;
+  const double t = k * dt;
+  p.xi = m.x(si, t);
+  p.xj = m.x(sj, t);
+  p.vi = (p.xi - m.x(si, t - dt)) / dt;
+  p.vj = (p.xj - m.x(sj, t - dt)) / dt;
+  p.wi = p.wj = m.spin(t - 0.5 * dt);
+  p.ri = ri;
+  p.rj = rj;
+  return p;
+}
+
+// The bond's loads after the motion has run to time T in steps of dt, in the body's frame,
+// minus the loads it had at the start (h0, taken along the axis at t = 0), relative to the
+// loads of a strain of 1e-6 (a force kn A r0 1e-6, a moment that force times R).
+double spurious_load(const RigidMotion &m, const Vec &si, const Vec &sj, double ri, double rj, double T,
+                     double dt, const History &h0)
+{
+  History h = h0;
+  Result r;
+  const int steps = int(std::lround(T / dt));
+  for (int k = 0; k <= steps; k++) step<true>(kSeed, SEED, verlet_state(m, si, sj, ri, rj, k, dt), k ? dt : 0.0, h, r);
+  const Eigen::Matrix3d Rt = m.R(steps * dt).transpose();
+  const Section sec(ri, rj);
+  const double F = kSeed.kn * sec.A * h.r0 * 1e-6, M = F * sec.R;
+  return std::max({(Rt * h.fs - h0.fs).norm() / F, (Rt * h.mb - h0.mb).norm() / M,
+                   std::fabs(h.mt - h0.mt) / M});
+}
+
+}  // namespace
+
 TEST(IceBondKernel, RigidMotionLeavesTheBondUnloaded)
 {
-  // translation plus rotation of the whole pair about its centre with omega = (0.3, -0.2, 0.5)
-  Kinematics p = touching_pair();
-  p.xj = Vec(0.08, 0.05, 0.03);
-  p.ri = 0.045;
-  p.rj = 0.055;
-  const Vec w(0.3, -0.2, 0.5), v0(1.0, 2.0, -1.0);
-  const Vec c = 0.5 * (p.xi + p.xj);
-  p.vi = v0 + w.cross(p.xi - c);
-  p.vj = v0 + w.cross(p.xj - c);
-  p.wi = p.wj = w;
+  // one step of a translating, turning pair, as the integrator moves it: no load beyond O(dt^2)
+  const RigidMotion m = {Vec(0.3, -0.2, 0.5), Vec::Zero(), Vec(1.0, 2.0, -1.0)};
+  const Vec si(0.0, 0.0, 0.0), sj(0.08, 0.05, 0.03);
   History h = fresh();
+  h.r0 = sj.norm();
   Result r;
-  step<true>(kSeed, SEED, p, 1e-5, h, r);
-  EXPECT_NEAR(h.fs.norm(), 0.0, 1e-9);
+  step<true>(kSeed, SEED, verlet_state(m, si, sj, 0.045, 0.055, 1, 1e-5), 1e-5, h, r);
+  const double F = kSeed.kn * Section(0.045, 0.055).A * h.r0 * 1e-6;
+  EXPECT_LT(h.fs.norm(), 1e-8 * F);   // round-off: 1e-11 F (the first-order error was 3e-6 F)
   EXPECT_EQ(h.mb.norm(), 0.0);
   EXPECT_EQ(h.mt, 0.0);
+}
+
+TEST(IceBondKernel, RigidRotationAboutAnyAxisIsObjective)
+{
+  // Bonds of a triangle of unequal spheres (oblique to every axis below) carried through a
+  // quarter turn at 2 rad/s, or tumbling, from rest or loaded: the loads turn with the body and
+  // nothing builds up. The error is second order: halving dt divides it by about four.
+  const Vec s[3] = {Vec(0.0, 0.0, 0.0), Vec(0.104, 0.0, 0.0), Vec(0.047, 0.088, 0.0)};
+  const double rad[3] = {0.05, 0.054, 0.046};
+  const Vec axes[4] = {Vec(1.0, 0.0, 0.0),                        // along the first bond
+                       Vec(0.0, 0.0, 1.0),                        // normal to all of them
+                       Vec(0.7071, 0.7071, 0.0),                  // in the plane, oblique
+                       Vec(1.0, 2.0, 3.0) / std::sqrt(14.0)};
+  const double T = 0.25 * M_PI / 2.0;   // a quarter turn at 2 rad/s
+  std::vector<RigidMotion> motions;
+  for (const Vec &a : axes) motions.push_back({2.0 * a.normalized(), Vec::Zero(), Vec(0.3, -0.1, 0.2)});
+  motions.push_back({Vec(0.6, -1.2, 0.8), Vec(1.5, 0.4, -0.9), Vec(0.0, 0.2, 0.0)});   // tumbling
+  for (const RigidMotion &m : motions)
+    for (int b = 0; b < 3; b++) {
+      const int i = b, j = (b + 1) % 3;
+      const Vec n = (s[j] - s[i]).normalized();
+      for (int loaded = 0; loaded < 2; loaded++) {
+        History h0 = fresh();
+        h0.r0 = (s[j] - s[i]).norm();
+        if (loaded) {   // a shear force, a bending moment and a twist, normal to / along the axis
+          h0.fs = Vec(3.0e3, -2.0e3, 4.0e3);
+          h0.fs -= h0.fs.dot(n) * n;
+          h0.mb = Vec(-20.0, 50.0, 30.0);
+          h0.mb -= h0.mb.dot(n) * n;
+          h0.mt = 15.0;
+        }
+        const double e1 = spurious_load(m, s[i], s[j], rad[i], rad[j], T, 1e-4, h0);
+        const double e2 = spurious_load(m, s[i], s[j], rad[i], rad[j], T, 5e-5, h0);
+        EXPECT_LT(e1, 1e-2) << "bond " << b << " loaded " << loaded << " spin " << m.a.transpose();
+        if (e1 > 1e-9)   // above round-off (a bond along the spin stays exactly unloaded)
+          EXPECT_GT(e1 / e2, 3.0) << "bond " << b << " loaded " << loaded << " e1 " << e1 << " e2 " << e2;
+      }
+    }
+}
+
+TEST(IceBondKernel, FrameTurnIsACayleyRotation)
+{
+  // rotate() keeps lengths, turns by 2 atan(|theta| / 2) about theta, and carries the old axis of
+  // a pair whose ends move apart normal to it onto the new axis exactly
+  Vec v(0.3, -1.2, 2.0);
+  const Vec theta(0.02, -0.05, 0.01);
+  Vec w = v;
+  rotate(w, theta);
+  EXPECT_NEAR(w.norm(), v.norm(), 1e-15 * v.norm());
+  const double phi = 2.0 * std::atan(0.5 * theta.norm());
+  EXPECT_NEAR((w - Eigen::AngleAxisd(phi, theta.normalized()) * v).norm(), 0.0, 1e-15 * v.norm());
+  const Vec D(0.1, 0.02, -0.03), half_dv = Vec(0.0, 0.004, 0.001).cross(D);   // normal to D
+  Vec n_old = (D - half_dv).normalized();
+  rotate(n_old, Vec(2.0 * D.cross(half_dv) / D.squaredNorm()));
+  EXPECT_NEAR((n_old - (D + half_dv).normalized()).norm(), 0.0, 1e-15);
 }
 
 TEST(IceBondKernel, ForcesAndTorquesBalance)
@@ -89,15 +192,6 @@ TEST(IceBondKernel, ForcesAndTorquesBalance)
   const Vec moment = p.xi.cross(r.fi) + p.xj.cross(fj) + r.ti + r.tj;
   EXPECT_LT(moment.norm(), 1e-9 * r.fi.norm());
   EXPECT_GT(r.fi.norm(), 0.0);
-}
-
-TEST(IceBondKernel, HistoryFollowsTheRotatingAxis)
-{
-  Vec fs(0.0, 3.0, 4.0);
-  const Vec n = Vec(1.0, 1.0, 0.0).normalized();
-  rotate_to_axis(fs, n);
-  EXPECT_NEAR(fs.dot(n), 0.0, 1e-12);
-  EXPECT_NEAR(fs.norm(), 5.0, 1e-12);
 }
 
 TEST(IceBondKernel, CompressionIsNotTension)
@@ -153,7 +247,7 @@ PlaneKinematics planar_pair(std::mt19937 &gen, PlaneHistory &h)
   p.ri = 0.05 + 0.01 * u(gen);
   p.rj = 0.05 + 0.01 * u(gen);
   h.r0 = d * (1.0 + 1e-5 * u(gen));
-  h.fs = Eigen::Vector2d(u(gen), u(gen)) * 1e4;
+  h.fs = Eigen::Vector2d(-std::sin(phi), std::cos(phi)) * 1e4 * u(gen);   // normal to the axis
   h.mb = 100.0 * u(gen);
   h.strength = 1.0 + 0.5 * u(gen);
   return p;
@@ -166,7 +260,8 @@ Vec in_space(const Eigen::Vector2d &v) { return Vec(v[0], v[1], 0.0); }
 TEST(IceBondKernel, PlaneStepIsTheStepOfAPlanarState)
 {
   // step_plane (quasi2d) against the full step on the same state embedded in 3D, over steps
-  // that move and turn the pair: equal to round-off, and the full step leaves no twist and no
+  // that move and turn the pair (its shear force normal to its axis before the first): equal to
+  // round-off, and the full step leaves no twist and no
   // out-of-plane force, torque or history
   std::mt19937 gen(7);
   const Coeffs c = {kSeed.kn, kSeed.ks, 1e6, 1e6};   // weak: some bonds break
@@ -181,6 +276,8 @@ TEST(IceBondKernel, PlaneStepIsTheStepOfAPlanarState)
     h3.strength = h2.strength;
     const double dt = 1e-5;
     for (int k = 0; k < 20; k++) {
+      p2.xi += dt * p2.vi;   // move and turn the pair, as the integrator does before the forces
+      p2.xj += dt * p2.vj;
       Kinematics p3;
       p3.xi = in_space(p2.xi);
       p3.xj = in_space(p2.xj);
@@ -212,8 +309,6 @@ TEST(IceBondKernel, PlaneStepIsTheStepOfAPlanarState)
         broken++;
         break;
       }
-      p2.xi += dt * p2.vi;   // move and turn the pair
-      p2.xj += dt * p2.vj;
     }
   }
   EXPECT_GT(broken, 0);
