@@ -392,7 +392,10 @@ void BondIce::init_style()
     error->all(FLERR, "Bond style ice requires newton_bond on: use 'newton off on' with pair gran");
   if (!comm->ghost_velocity)
     error->all(FLERR, "Bond style ice requires ghost velocities: use 'communicate single vel yes'");
-  if (quasi2d_ && update->whichflag && !modify->find_fix_style("ice/2d", 0))   // checked for runs
+  plane_groupbits_ = 0;   // the atoms that fixes ice/2d keep in the plane
+  for (int k = 0; quasi2d_ && k < modify->n_fixes_style_strict("ice/2d"); k++)
+    plane_groupbits_ |= modify->find_fix_style_strict("ice/2d", k)->groupbit;
+  if (quasi2d_ && update->whichflag && !plane_groupbits_)   // checked for runs
     error->all(FLERR, "Bond style ice quasi2d yes leaves out the twisting moment: it needs "
                "'fix ID all ice/2d' to keep the layer in the x-y plane");
   hist_ = NULL;  // the fix may have been re-created (e.g. by read_restart)
@@ -475,19 +478,27 @@ void BondIce::gather(int first, int nlanes)
 }
 
 // At the start of a run: new bonds get their strength factors, and with quasi2d every bond
-// must lie in the x-y plane.
+// must lie in the x-y plane, its atoms kept there by a fix ice/2d.
 void BondIce::setup_bonds()
 {
   double **x = atom->x;
+  const int *mask = atom->mask;
   for (int n = 0; n < neighbor->nbondlist; n++) {
     const int a = hist_->pair(n)[0], b = hist_->pair(n)[1];
     double &strength = hist_->value(n, 8);
     if (strength == 0.0) strength = strength_factor(neighbor->bondlist[n][2], atom->tag[a], atom->tag[b]);
+    if (!quasi2d_) continue;
     const double dz = x[b][2] - x[a][2];
-    if (quasi2d_ && std::fabs(dz) > 1e-9 * (atom->radius[a] + atom->radius[b])) {
-      char msg[256];
+    char msg[256];
+    if (std::fabs(dz) > 1e-9 * (atom->radius[a] + atom->radius[b])) {
       snprintf(msg, sizeof(msg), "Bond style ice quasi2d yes: the bond of atoms %d and %d is not in the x-y plane "
                "(dz = %g); quasi2d needs a single layer of equal z", atom->tag[a], atom->tag[b], dz);
+      error->one(FLERR, msg);
+    }
+    if (update->whichflag && !((mask[a] & plane_groupbits_) && (mask[b] & plane_groupbits_))) {
+      snprintf(msg, sizeof(msg), "Bond style ice quasi2d yes: bonded atom %d is in no fix ice/2d group, so nothing "
+               "keeps it in the x-y plane; give fix ice/2d a group with every bonded atom (e.g. all)",
+               atom->tag[(mask[a] & plane_groupbits_) ? b : a]);
       error->one(FLERR, msg);
     }
   }

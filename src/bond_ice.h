@@ -67,6 +67,7 @@ class BondIce : public Bond {
  protected:
   int pairing_;          // IceBond::SEED or IceBond::POTYONDY
   bool quasi2d_;         // a single layer in x-y: IceBond::step_plane
+  int plane_groupbits_;  // quasi2d: the groups of the fixes ice/2d
   bool breakable_;       // evaluate Eqs. 9-10 and break bonds
   int seed_;             // for per-bond random strengths
   std::vector<IceBond::Coeffs> coeffs_;

@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <algorithm>
+#include <vector>
 #include "atom.h"
 #include "bond_ice.h"
 #include "comm.h"
@@ -21,8 +23,37 @@
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
+#include "pair.h"
 
 using namespace LAMMPS_NS;
+
+// The list holds the pairs of types a, b within the neighbor cutoff c_ab (the pair style's cutoff
+// plus the skin): every pair the tolerance takes, r_i + r_j + tol min(r_i, r_j) <= c_ab, is
+// found if it holds for the largest radii of the group's atoms of each type. Otherwise stop,
+// naming the largest tolerance the lists reach.
+void CreateIceBonds::check_reach(int groupbit, double tol)
+{
+  const int ntypes = atom->ntypes;
+  std::vector<double> local(ntypes + 1, 0.0), rmax(ntypes + 1, 0.0);
+  for (int i = 0; i < atom->nlocal; i++)
+    if ((atom->mask[i] & groupbit) && atom->radius[i] > local[atom->type[i]]) local[atom->type[i]] = atom->radius[i];
+  MPI_Allreduce(&local[0], &rmax[0], ntypes + 1, MPI_DOUBLE, MPI_MAX, world);
+  double reach = 1.0;   // the largest tolerance the lists reach (the command takes at most 1)
+  for (int a = 1; a <= ntypes; a++)
+    for (int b = a; b <= ntypes; b++) {
+      if (rmax[a] <= 0.0 || rmax[b] <= 0.0) continue;
+      const double cut = std::sqrt(force->pair->cutsq[a][b]) + neighbor->skin;   // as Neighbor::init
+      reach = std::min(reach, (cut - rmax[a] - rmax[b]) / std::min(rmax[a], rmax[b]));
+    }
+  if (tol > reach) {
+    char str[512];
+    snprintf(str, sizeof(str), "Illegal create_ice_bonds command: tol %g reaches beyond the neighbor lists "
+             "(the pair cutoff plus the skin, %g): the largest tol they reach is %g; lower tol, or raise the skin "
+             "('neighbor SKIN bin') by %g", tol, neighbor->skin, std::max(reach, 0.0),
+             (tol - reach) * *std::max_element(rmax.begin(), rmax.end()));
+    error->all(FLERR, str);
+  }
+}
 
 void CreateIceBonds::command(int narg, char **arg)
 {
@@ -67,6 +98,7 @@ void CreateIceBonds::command(int narg, char **arg)
   comm->exchange();
   comm->borders();
   NeighList *list = neighbor->lists[irequest];
+  check_reach(groupbit, tol);
   neighbor->build_one(irequest);
 
   double **x = atom->x;

@@ -18,6 +18,9 @@ class CreateIceBonds : protected Pointers {
  public:
   CreateIceBonds(class LAMMPS *lmp) : Pointers(lmp) {}
   void command(int, char **);
+
+ private:
+  void check_reach(int groupbit, double tol);
 };
 
 }
@@ -30,6 +33,11 @@ class CreateIceBonds : protected Pointers {
 E: Illegal create_ice_bonds command: ...
 
 The message names the argument that is wrong and what is allowed.
+
+E: Illegal create_ice_bonds command: tol T reaches beyond the neighbor lists ...
+
+A gap of tol x radius must lie within the neighbor cutoff (pair cutoff + skin) for the pair to
+be found; lower tol or raise the skin.
 
 E: create_ice_bonds: atom N would get more than M bonds
 

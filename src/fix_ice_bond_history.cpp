@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <vector>
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
@@ -26,7 +27,7 @@ FixIceBondHistory::FixIceBondHistory(LAMMPS *lmp, int narg, char **arg) :
   nvalues = force->inumeric(FLERR, arg[4]);
   if (maxbond < 1 || nvalues < 1)
     error->all(FLERR, "Illegal fix ice/bond/history command: slots and values must be >= 1");
-  perAtom = maxbond * nvalues;
+  perAtom = 1 + maxbond + maxbond * nvalues;
 
   restart_global = 1;
   restart_peratom = 1;
@@ -75,8 +76,43 @@ void FixIceBondHistory::map_slots()
   }
 }
 
+// Give each of atom i's bonds the slot that holds its history (by partner ID), a bond without
+// one an empty slot, and clear the slots of bonds that are gone. Slots and bonds agree after
+// every run; engine commands between runs (delete_bonds remove, create_ice_bonds) may have
+// moved, removed or added bonds.
+void FixIceBondHistory::match_slots(int i)
+{
+  const int *partner = atom->bond_atom[i], nbond = atom->num_bond[i];
+  const double own = hist[i][0];
+  if (own != 0.0 && own != double(atom->tag[i])) {
+    char str[256];
+    snprintf(str, sizeof(str), "Bond style ice: atom %d carries the bond history of atom ID %.0f: atom IDs "
+             "changed since the bonds were made, and the history cannot follow them", atom->tag[i], own);
+    error->one(FLERR, str);
+  }
+  hist[i][0] = atom->tag[i];
+  bool same = true;
+  for (int m = 0; m < maxbond && same; m++) same = partner_of_slot(i, m) == (m < nbond ? double(partner[m]) : 0.0);
+  if (same) return;
+  std::vector<double> old(hist[i], hist[i] + perAtom);
+  std::vector<bool> taken(maxbond, false);
+  for (int m = 0; m < maxbond; m++) {
+    int k = 0;   // the slot of the m-th bond's partner, if it has one
+    while (m < nbond && k < maxbond && (taken[k] || old[1 + k] != double(partner[m]))) k++;
+    double *h = slot(i, m);
+    if (m < nbond && k < maxbond) {
+      taken[k] = true;
+      memcpy(h, &old[1 + maxbond + k * nvalues], nvalues * sizeof(double));
+    } else {
+      memset(h, 0, nvalues * sizeof(double));   // a new bond, or no bond
+    }
+    partner_of_slot(i, m) = m < nbond ? partner[m] : 0;
+  }
+}
+
 void FixIceBondHistory::load_rows()
 {
+  for (int i = 0; i < atom->nlocal; i++) match_slots(i);
   map_slots();
   int **bondlist = neighbor->bondlist;
   const int nbonds = slot_.size();
@@ -105,9 +141,11 @@ void FixIceBondHistory::store_rows()
 {
   if (!loaded_ || !changed_) return;
   int **bondlist = neighbor->bondlist;
+  int *tag = atom->tag;
   for (int n = 0; n < (int) slot_.size(); n++) {
     double *h = slot(bondlist[n][0], slot_[n]);
     for (int q = 0; q < nvalues; q++) h[q] = value(n, q);
+    partner_of_slot(bondlist[n][0], slot_[n]) = tag[bondlist[n][1]];
   }
   changed_ = false;
 }
@@ -156,6 +194,7 @@ void FixIceBondHistory::remove_bonds(const std::vector<int> &gone)
 void FixIceBondHistory::set_slot_zero(int i, int m)
 {
   memset(slot(i, m), 0, nvalues * sizeof(double));
+  partner_of_slot(i, m) = 0.0;
 }
 
 void FixIceBondHistory::grow_arrays(int nmax)
@@ -199,32 +238,29 @@ void FixIceBondHistory::unpack_restart(int nlocal, int nth)
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   if (static_cast<int>(extra[nlocal][m]) != perAtom + 1)
     error->one(FLERR, "Fix ice/bond/history: per-atom restart data has another size than "
-               "'extra bond per atom' x history values of this run");
+               "'extra bond per atom' x history values of this run (or the restart file was written by "
+               "an earlier version of the package, whose bond history had no partner IDs)");
   memcpy(hist[nlocal], &extra[nlocal][m + 1], perAtom * sizeof(double));
 }
 
 int FixIceBondHistory::size_restart(int) { return perAtom + 1; }
 int FixIceBondHistory::maxsize_restart() { return perAtom + 1; }
 
-// {-2 (this layout; the first value of the earlier one, without the released energy, was the
-// slot count, > 0), slots, values, created, broken, tensile, shear, released}
+#include "ice_restart_section.h"   // the global restart section's length and checksum
+
+// {slots, values, created, broken, tensile, shear, released} in a section with length and
+// checksum (ice_restart_section.h); the layouts before it (no checksum) are refused
 void FixIceBondHistory::write_restart(FILE *fp)
 {
   store_rows();   // before the atoms' slots are packed
-  double list[8] = {-2.0, double(maxbond), double(nvalues), double(created), double(broken),
+  double list[7] = {double(maxbond), double(nvalues), double(created), double(broken),
                     double(tensile), double(shear), released};
-  if (comm->me == 0) {
-    int size = sizeof(list);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 8, fp);
-  }
+  if (comm->me == 0) ice_restart_write(fp, list, 7);
 }
 
 void FixIceBondHistory::restart(char *buf)
 {
-  const double *all = (const double *) buf;
-  const bool with_energy = all[0] < 0.0;
-  const double *list = with_energy ? all + 1 : all;
+  const double *list = ice_restart_read(buf, 7, "Fix ice/bond/history", id, error);
   if (int(list[0]) != maxbond || int(list[1]) != nvalues) {
     char str[256];
     snprintf(str, sizeof(str), "Fix ice/bond/history: restart file holds %d bond slots of %d "
@@ -235,7 +271,7 @@ void FixIceBondHistory::restart(char *buf)
   broken = bigint(list[3]);
   tensile = bigint(list[4]);
   shear = bigint(list[5]);
-  released = with_energy ? list[6] : 0.0;
+  released = list[6];
 }
 
 double FixIceBondHistory::memory_usage()

@@ -2,7 +2,11 @@
 
    Internal fix, created by bond_style ice (ID ICE_BOND_HISTORY). Each atom carries
    bond_per_atom slots of IceBond::NHISTORY doubles, slot m belonging to the atom's m-th bond, so
-   the history migrates with the atom between MPI ranks and is written to restart files.
+   the history migrates with the atom between MPI ranks and is written to restart files. Each
+   slot also keeps the ID of its bond's partner, and the atom its own ID: engine commands that
+   remove or reorder an atom's bonds between runs (delete_bonds remove moves the last bond into
+   the freed place) leave the slots behind, and the rows' next load (match_slots) gives each bond
+   its own history again, a new bond an empty one, or stops if the atom IDs have changed.
    During a run the force loop works on a bond-ordered copy instead (rows()), where the atoms'
    slots lie a kB apart: blocks of BLOCK bonds of the neighbor bond list, value q of entry n at
    (n / BLOCK) BLOCK nvalues + q BLOCK + n % BLOCK, so that the loop reads and writes memory in
@@ -34,8 +38,9 @@ class FixIceBondHistory : public Fix {
   ~FixIceBondHistory();
   int setmask();
 
-  // the atoms' slots: current between runs (and whenever the rows are not loaded)
-  double *slot(int i, int m) { return hist[i] + m * nvalues; }
+  // the atoms' slots: current between runs (and whenever the rows are not loaded); per atom
+  // {own ID, the slots' partner IDs (0: empty), the slots}
+  double *slot(int i, int m) { return hist[i] + 1 + maxbond + m * nvalues; }
   int slots() const { return maxbond; }
   void set_slot_zero(int i, int m);
 
@@ -74,7 +79,7 @@ class FixIceBondHistory : public Fix {
  private:
   int maxbond;    // slots per atom
   int nvalues;    // doubles per slot
-  int perAtom;    // maxbond * nvalues
+  int perAtom;    // 1 + maxbond (IDs) + maxbond * nvalues
   double **hist;
   std::vector<double> rows_;   // nvalues per bond-list entry, in blocks
   std::vector<int> slot_;      // bond-list entry -> slot on the atom storing the bond
@@ -84,6 +89,8 @@ class FixIceBondHistory : public Fix {
   size_t offset(int n, int q) const { return (size_t) (n / BLOCK) * BLOCK * nvalues + q * BLOCK + n % BLOCK; }
   size_t rows_size(int nbonds) const { return (size_t) ((nbonds + BLOCK - 1) / BLOCK) * BLOCK * nvalues; }
   int slot_of(int i, int partner) const;
+  double &partner_of_slot(int i, int m) { return hist[i][1 + m]; }
+  void match_slots(int i);
   void map_slots();
   void load_rows();
 };

@@ -47,6 +47,10 @@ CASES = [
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 2 0.01", "bond type 2 is not in 1..1"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds nobody 1 0.01", "group 'nobody' does not exist"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 2.5", "tol must lie in [0, 1]"),
+    # gaps beyond the neighbor lists' reach (2 r + skin 0.01 m = 0.11 m here) cannot be found
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.5", "the largest tol they reach is 0.2"),
+    ("bond_style ice", "bond_style ice quasi2d yes\ngroup one id 1\nfix flat one ice/2d",
+     "bonded atom 2 is in no fix ice/2d group"),
     ("newton off on", "newton off off", "Bond style ice requires newton_bond on"),
     ("communicate single vel yes", "communicate single vel no", "requires ghost atoms store velocity"),   # pair gran checks first
     ("atom_style hybrid granular molecular", "atom_style granular", "No bonds allowed with this atom style"),
@@ -100,6 +104,13 @@ crowd = BASE.replace("create_atoms 1 single -0.05 0 0\ncreate_atoms 1 single 0.0
 rc, out = run(crowd)
 lmp.check(rc != 0 and "atom 1 would get more than 16 bonds" in out,
           "an atom past its bond capacity stops create_ice_bonds, naming the atom")
+
+# create_ice_bonds with a skin that reaches the tolerance bonds a pair 0.4 r apart (0 bonds before)
+apart = BASE.replace("create_atoms 1 single 0.05 0 0", "create_atoms 1 single 0.07 0 0").replace(
+    "create_ice_bonds all 1 0.01", "neighbor 0.03 bin\ncreate_ice_bonds all 1 0.5")
+rc, out = run(apart)
+lmp.check(rc == 0 and "create_ice_bonds: 1 bonds created" in out,
+          "tol 0.5 with a skin of 0.03 m bonds two spheres 0.4 r apart" + ("" if rc == 0 else ":\n" + out[-800:]))
 
 # quasi2d: a bond out of the x-y plane stops the run at its start, naming the atoms
 tilted = BASE.replace("create_atoms 1 single 0.05 0 0", "create_atoms 1 single 0.0499 0 0.003").replace(
