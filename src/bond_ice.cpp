@@ -296,7 +296,7 @@ void BondIce::settings(int narg, char **arg)
       if (key[0] == 'q') quasi2d_ = on;
       else breakable_ = on;
     } else if (strcmp(key, "seed") == 0) {
-      seed_ = force->inumeric(FLERR, val);
+      seed_ = ice_integer(error, "bond_style ice", "seed", val);
       if (seed_ <= 0) error->all(FLERR, "Illegal bond_style ice command: 'seed' must be a positive integer");
     } else {
       ice_unknown_keyword(error, "bond_style ice", key, "moments, quasi2d, breakage, seed");
@@ -311,6 +311,14 @@ void BondIce::coeff(int narg, char **arg)
   if (narg < 2) error->all(FLERR, "Incorrect args for bond coefficients: bond_coeff N kn ks sigma_max tau_max, "
                            "or bond_coeff N youngs E D");
   if (!allocated) allocate();
+  char *end = NULL;
+  const long type = strtol(arg[0], &end, 10);
+  if (*end == '\0' && (type < 1 || type > atom->nbondtypes)) {
+    char str[256];
+    snprintf(str, sizeof(str), "Incorrect args for bond coefficients: bond type %s is not in 1..%d (the data "
+             "file's 'N bond types')", arg[0], atom->nbondtypes);
+    error->all(FLERR, str);
+  }
   int ilo, ihi;
   force->bounds(arg[0], atom->nbondtypes, ilo, ihi);
 
@@ -320,15 +328,15 @@ void BondIce::coeff(int narg, char **arg)
   if (strcmp(arg[1], "youngs") == 0) {
     if (narg < 4) error->all(FLERR, "Incorrect args for bond coefficients: bond_coeff N youngs E D [poisson nu] "
                              "[strength f] [weibull m]");
-    const double E = force->numeric(FLERR, arg[2]);
-    const double D = force->numeric(FLERR, arg[3]);
+    const double E = ice_number(error, "bond_coeff", "E", arg[2]);
+    const double D = ice_number(error, "bond_coeff", "D", arg[3]);
     if (E <= 0.0 || D <= 0.0) error->all(FLERR, "Incorrect args for bond coefficients: youngs E D needs E > 0 and D > 0");
     double nu = 0.25, f = 0.001;
     for (iarg = 4; iarg < narg; iarg += 2) {
       if (iarg + 1 >= narg) break;
-      if (strcmp(arg[iarg], "poisson") == 0) nu = force->numeric(FLERR, arg[iarg + 1]);
-      else if (strcmp(arg[iarg], "strength") == 0) f = force->numeric(FLERR, arg[iarg + 1]);
-      else if (strcmp(arg[iarg], "weibull") == 0) weibull = force->numeric(FLERR, arg[iarg + 1]);
+      if (strcmp(arg[iarg], "poisson") == 0) nu = ice_number(error, "bond_coeff", "poisson", arg[iarg + 1]);
+      else if (strcmp(arg[iarg], "strength") == 0) f = ice_number(error, "bond_coeff", "strength", arg[iarg + 1]);
+      else if (strcmp(arg[iarg], "weibull") == 0) weibull = ice_number(error, "bond_coeff", "weibull", arg[iarg + 1]);
       else break;
     }
     if (nu <= -1.0 || nu >= 0.5) error->all(FLERR, "Incorrect args for bond coefficients: poisson must lie in (-1, 0.5)");
@@ -339,16 +347,16 @@ void BondIce::coeff(int narg, char **arg)
   } else {
     if (narg < 5) error->all(FLERR, "Incorrect args for bond coefficients: bond_coeff N kn ks sigma_max tau_max "
                              "[weibull m]");
-    c.kn = force->numeric(FLERR, arg[1]);
-    c.ks = force->numeric(FLERR, arg[2]);
-    c.sigma_max = force->numeric(FLERR, arg[3]);
-    c.tau_max = force->numeric(FLERR, arg[4]);
+    c.kn = ice_number(error, "bond_coeff", "kn", arg[1]);
+    c.ks = ice_number(error, "bond_coeff", "ks", arg[2]);
+    c.sigma_max = ice_number(error, "bond_coeff", "sigma_max", arg[3]);
+    c.tau_max = ice_number(error, "bond_coeff", "tau_max", arg[4]);
     if (c.kn <= 0.0 || c.ks <= 0.0) error->all(FLERR, "Incorrect args for bond coefficients: kn and ks must be > 0");
     if (c.sigma_max <= 0.0 || c.tau_max <= 0.0)
       error->all(FLERR, "Incorrect args for bond coefficients: sigma_max and tau_max must be > 0 "
                  "(use 'bond_style ice breakage no' for unbreakable bonds)");
     for (iarg = 5; iarg + 1 < narg && strcmp(arg[iarg], "weibull") == 0; iarg += 2)
-      weibull = force->numeric(FLERR, arg[iarg + 1]);
+      weibull = ice_number(error, "bond_coeff", "weibull", arg[iarg + 1]);
   }
   if (iarg < narg) {
     std::string msg = std::string("Incorrect args for bond coefficients: unexpected '") + arg[iarg] +
@@ -368,6 +376,9 @@ FixIceBondHistory *BondIce::history()
 {
   if (hist_) return hist_;
   int ifix = modify->find_fix(HISTORY_ID);
+  if (ifix < 0 && atom->bond_per_atom < 1)
+    error->all(FLERR, "Bond style ice needs room for bonds on each atom: give the data file's header "
+               "'N extra bond per atom' with N >= 1 (input/common/empty_box.data has 16)");
   if (ifix < 0) {
     char nslots[32], nvals[32];
     snprintf(nslots, sizeof(nslots), "%d", atom->bond_per_atom);
@@ -385,6 +396,10 @@ FixIceBondHistory *BondIce::history()
 
 void BondIce::init_style()
 {
+  if (force->bond != this)
+    error->all(FLERR, "Bond style ice cannot be a sub-style of bond_style hybrid: its per-bond history and "
+               "force loop take the whole bond list; use bond_style ice alone (bond types with their own "
+               "bond_coeff for different ice)");
   if (!atom->molecular || !atom->radius_flag || !atom->omega_flag || !atom->torque_flag)
     error->all(FLERR, "Bond style ice requires atoms with bonds, radius, omega and torque: "
                "use 'atom_style hybrid granular molecular'");

@@ -20,6 +20,7 @@
 #include "fix_ice_bond_history.h"
 #include "force.h"
 #include "group.h"
+#include "ice_args.h"
 #include "neigh_list.h"
 #include "neigh_request.h"
 #include "neighbor.h"
@@ -65,8 +66,8 @@ void CreateIceBonds::command(int narg, char **arg)
     error->all(FLERR, str);
   }
   const int groupbit = group->bitmask[igroup];
-  const int btype = force->inumeric(FLERR, arg[1]);
-  const double tol = force->numeric(FLERR, arg[2]);
+  const int btype = ice_integer(error, "create_ice_bonds", "btype", arg[1]);
+  const double tol = ice_number(error, "create_ice_bonds", "tol", arg[2]);
   if (domain->box_exist == 0) error->all(FLERR, "Illegal create_ice_bonds command: no simulation box yet");
   if (!atom->molecular) error->all(FLERR, "Illegal create_ice_bonds command: atom style has no bonds "
                                    "(use atom_style hybrid granular molecular)");
@@ -78,6 +79,9 @@ void CreateIceBonds::command(int narg, char **arg)
   }
   if (tol < 0.0 || tol > 1.0) error->all(FLERR, "Illegal create_ice_bonds command: tol must lie in [0, 1]");
   BondIce *bond = force->bond ? dynamic_cast<BondIce *>(force->bond) : NULL;
+  if (!bond && force->bond && strncmp(force->bond_style, "hybrid", 6) == 0)
+    error->all(FLERR, "Illegal create_ice_bonds command: bond_style hybrid is not supported with ice (bond_style ice "
+               "takes the whole bond list): use bond_style ice alone");
   if (!bond) error->all(FLERR, "Illegal create_ice_bonds command: define 'bond_style ice' first");
   if (!force->pair) error->all(FLERR, "Illegal create_ice_bonds command: define a pair style first");
 

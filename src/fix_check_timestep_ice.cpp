@@ -47,7 +47,7 @@ FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
     const char *key = arg[iarg];
     ice_need_value(error, "fix check/timestep/ice", iarg, narg, arg);
     if (strcmp(key, "fraction") == 0) {
-      fraction = force->numeric(FLERR, arg[iarg + 1]);
+      fraction = ice_number(error, "fix check/timestep/ice", "fraction", arg[iarg + 1]);
       if (fraction <= 0.0 || fraction > 1.0)
         error->all(FLERR, "Illegal fix check/timestep/ice command: 'fraction' must lie in (0, 1]");
     } else if (strcmp(key, "action") == 0) {
@@ -55,15 +55,15 @@ FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
       else if (strcmp(arg[iarg + 1], "error") == 0) stop = true;
       else error->all(FLERR, "Illegal fix check/timestep/ice command: 'action' must be 'warn' or 'error'");
     } else if (strcmp(key, "every") == 0) {
-      every = force->inumeric(FLERR, arg[iarg + 1]);
+      every = ice_integer(error, "fix check/timestep/ice", "every", arg[iarg + 1]);
       if (every < 0) error->all(FLERR, "Illegal fix check/timestep/ice command: 'every' must be >= 0");
     } else if (strcmp(key, "iterations") == 0) {
-      maxiter = force->inumeric(FLERR, arg[iarg + 1]);
+      maxiter = ice_integer(error, "fix check/timestep/ice", "iterations", arg[iarg + 1]);
       if (maxiter < 10) error->all(FLERR, "Illegal fix check/timestep/ice command: 'iterations' must be >= 10");
     } else if (strcmp(key, "contact") == 0) {
       if (iarg + 2 >= narg) error->all(FLERR, "Illegal fix check/timestep/ice command: 'contact' needs Kn and Ks");
-      kcn = force->numeric(FLERR, arg[iarg + 1]);
-      kcs = force->numeric(FLERR, arg[iarg + 2]);
+      kcn = ice_number(error, "fix check/timestep/ice", "contact Kn", arg[iarg + 1]);
+      kcs = ice_number(error, "fix check/timestep/ice", "contact Ks", arg[iarg + 2]);
       if (kcn < 0.0 || kcs < 0.0)
         error->all(FLERR, "Illegal fix check/timestep/ice command: contact stiffnesses must be >= 0");
       iarg++;
@@ -126,9 +126,15 @@ void FixCheckTimestepIce::check()
   const char *cause = free_binds ? "the stiffest contact an unbonded sphere can close within the neighbor skin"
                       : (kcn > 0.0 ? "bonds and contacts of touching spheres" : "bonds");
   if (comm->me == 0) {
-    char str[512];
-    snprintf(str, sizeof(str), "check/timestep/ice: dt = %g s, critical dt = %g s (%s), "
-             "dt/dt_crit = %.3f%s\n", update->dt, dt_crit, cause, ratio, ratio > fraction ? ": too large" : ": stable");
+    char str[768];
+    if (dt_crit == 0.0)
+      snprintf(str, sizeof(str), "check/timestep/ice: dt = %g s; nothing limits it yet: no intact bond, no "
+               "touching contact and no contact within the neighbor skin (critical dt reported as 0)\n", update->dt);
+    else   // velocity Verlet on a mode of frequency w: E between H and H / (1 - (w dt / 2)^2)
+      snprintf(str, sizeof(str), "check/timestep/ice: dt = %g s, critical dt = %g s (%s), dt/dt_crit = %.3f%s; "
+               "the stiffest mode's energy is off by up to %.2g (1 %% needs dt/dt_crit < 0.0995)\n", update->dt,
+               dt_crit, cause, ratio, ratio > fraction ? ": too large" : ": stable",
+               ratio < 1.0 ? ratio * ratio / (1.0 - ratio * ratio) : INFINITY);
     if (screen) fputs(str, screen);
     if (logfile) fputs(str, logfile);
   }

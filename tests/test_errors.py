@@ -44,7 +44,23 @@ CASES = [
      "poisson must lie in (-1, 0.5)"),
     ("bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}", "bond_coeff 1 youngs 6e9 0.1 hardness 3",
      "unexpected 'hardness'"),
+    # numbers beyond a double or an int, or not numbers (the engine's parsers take 1e400 as inf,
+    # wrap 3000000000 and accept nan)
+    ("bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}", "bond_coeff 1 1e400 ${ks} ${sigma_max} ${tau_max}",
+     "'kn' must be a finite number (got '1e400')"),
+    ("bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}", "bond_coeff 1 youngs nan 0.1", "'E' must be a finite number"),
+    ("bond_style ice", "bond_style ice seed 3000000000", "'seed' must be an integer within +-2147483647"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 inf", "'tol' must be a finite number"),
+    ("compute nb all ice/bonds", "fix c all check/timestep/ice every 1e400", "'every' must be an integer"),
+    ("compute nb all ice/bonds", "fix w all wave/ice 1e999 0.06 1.0", "'A2' must be a finite number"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 2 0.01", "bond type 2 is not in 1..1"),
+    # engine messages that named the wrong thing: bond_style hybrid, a bond type beyond the data file's
+    ("bond_style ice\nbond_coeff 1 ${kn}", "bond_style hybrid ice\nbond_coeff 1 ice ${kn}",
+     "bond_style hybrid is not supported with ice"),
+    ("bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}", "bond_coeff 3 ${kn} ${ks} ${sigma_max} ${tau_max}",
+     "bond type 3 is not in 1..1"),
+    ("read_data input/common/empty_box.data", "read_data out/test_errors_nobonds.data",
+     "give the data file's header 'N extra bond per atom' with N >= 1"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds nobody 1 0.01", "group 'nobody' does not exist"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 2.5", "tol must lie in [0, 1]"),
     # gaps beyond the neighbor lists' reach (2 r + skin 0.01 m = 0.11 m here) cannot be found
@@ -84,6 +100,9 @@ def run(text):
     return lmp.run(deck, check=False)
 
 
+os.makedirs("out", exist_ok=True)   # a data file without room for bonds
+with open("out/test_errors_nobonds.data", "w") as f:
+    f.write(open("input/common/empty_box.data").read().replace("16 extra bond per atom", "0 extra bond per atom"))
 rc, out = run(BASE)
 lmp.check(rc == 0 and "ERROR" not in out, "the unedited deck runs" + ("" if rc == 0 else ":\n" + out[-1500:]))
 lmp.check(BASE.count("create_ice_bonds all 1 0.01") == 1, "the base deck has each line once")

@@ -64,3 +64,44 @@ g = energy_growth(0.95 * dt_r, rattler=d_r)
 lmp.check(g < 1.05, "the rattler's bounce at 0.95 of its bound keeps the energy (max/initial %.4f)" % g)
 g = energy_growth(1.1 * dt_r, rattler=d_r)
 lmp.check(g > 1.5, "at 1.1 of its bound the bounce gains energy (x%.3g)" % g)
+
+# how accurate, not only whether bounded: the stiffest mode's energy under velocity Verlet lies
+# between H and H / (1 - (w dt / 2)^2), so the reported error bound is r^2 / (1 - r^2) for
+# r = dt/dt_crit, and the plate's measured energy error stays within it
+BOUND = re.compile(r"dt/dt_crit = ([0-9.]+).*energy is off by up to ([0-9.eE+-]+)")
+for frac in (0.3, 0.97):
+    rc, text = run(steps=20000, dt=frac * dt_crit, thevery=100)
+    m = BOUND.search(text)
+    r = float(m.group(1)) if m else float("nan")
+    e = [row["etot"] for row in lmp.thermo(text)]
+    err = (max(e) - min(e)) / e[0]
+    lmp.check(m and abs(float(m.group(2)) - r * r / (1 - r * r)) < 0.01 * float(m.group(2)) and err <= float(m.group(2)),
+              "at %.2f dt_crit the check reports an energy error bound of %s, the plate's energy varies by %.2g"
+              % (frac, m.group(2) if m else "?", err))
+
+# nothing bonded, touching or within reach: no critical step, and not called stable
+FREE = """include input/common/seed_ice.in
+atom_style hybrid granular molecular
+atom_modify map array
+boundary f f f
+newton off on
+communicate single vel yes
+units si
+read_data input/common/empty_box.data
+create_atoms 1 single -0.3 0 0
+create_atoms 1 single 0.3 0 0
+set atom * diameter 0.1 density 922.5
+include input/common/contact.in
+bond_style ice
+bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}
+fix c all check/timestep/ice
+fix nve all nve/sphere
+timestep ${dt}
+run 1
+"""
+with open("out/test_timestep_free.in", "w") as f:
+    f.write(FREE)
+rc, text = lmp.run("out/test_timestep_free.in", check=False)
+line = next((l for l in text.splitlines() if l.startswith("check/timestep/ice:")), "")
+lmp.check(rc == 0 and "nothing limits it yet" in line and "stable" not in line,
+          "two spheres apart, no bond: the check says nothing limits the step (not 'critical dt = 0 ... stable')")
