@@ -6,17 +6,24 @@
    broken so far, where it broke, state 1 tensile or 2 shear, with sigma and tau at breakage) and
    name_STEP_breaks.vtp (every break so far, as points at the contact point; point data
    direction mode sigma tau step time id1 id2), and rewrites name.pvd, which lists both per
-   frame (two parts of one time series, time = simulation time). Gathered on rank 0. */
+   frame (two parts of one time series, time = simulation time). Gathered on rank 0.
+   Every file is written whole or not at all: the VTK writer writes into memory, the file is
+   written with checked writes (a file not written whole is removed), name.pvd goes through a
+   temporary file so that the previous index stays when it cannot be written; a failed write
+   stops the run ("Dump ice/bond/vtk: cannot write FILE: <reason>"). */
 
 #include "dump_ice_bond_vtk.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <unistd.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
 #include <vtkDoubleArray.h>
+#include <vtkErrorCode.h>
 #include <vtkIntArray.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -51,12 +58,30 @@ vtkSmartPointer<vtkIntArray> int_array(const char *name, vtkIdType n)
   return a;
 }
 
-void write_polydata(vtkPolyData *poly, const std::string &file)
+// "" if text went into file whole, else "FILE: reason" (and the file is removed)
+std::string put_file(const std::string &file, const std::string &text)
+{
+  errno = 0;
+  FILE *out = fopen(file.c_str(), "wb");
+  if (!out) return file + ": " + strerror(errno ? errno : EIO);
+  int err = 0;
+  if (!text.empty() && fwrite(text.data(), 1, text.size(), out) != text.size()) err = errno ? errno : EIO;
+  errno = 0;
+  if (fclose(out) != 0 && !err) err = errno ? errno : EIO;
+  if (!err) return "";
+  unlink(file.c_str());
+  return file + ": " + strerror(err);
+}
+
+std::string write_polydata(vtkPolyData *poly, const std::string &file)
 {
   vtkSmartPointer<vtkXMLPolyDataWriter> w = vtkSmartPointer<vtkXMLPolyDataWriter>::New();
-  w->SetFileName(file.c_str());
   w->SetInputData(poly);
+  w->WriteToOutputStringOn();   // Write() reports no failed file write (VTK 9.1)
   w->Write();
+  if (w->GetErrorCode() != vtkErrorCode::NoError)
+    return file + ": the VTK writer failed (" + vtkErrorCode::GetStringFromErrorCode(w->GetErrorCode()) + ")";
+  return put_file(file, w->GetOutputString());
 }
 
 std::string base_name(const std::string &path)
@@ -105,21 +130,29 @@ void DumpIceBondVTK::write()
   std::vector<IceBreakEvent> fresh;
   ice_gather_to_root(world, log, cursor, fresh);
   cursor = log.size();
-  if (me != 0) return;
 
-  breaks.insert(breaks.end(), fresh.begin(), fresh.end());
-  char frame[64];
-  snprintf(frame, sizeof(frame), "_" BIGINT_FORMAT, update->ntimestep);
-  const std::string prefix = stem + frame;
-  write_bonds(all, prefix + "_bonds.vtp");
-  write_breaks(prefix + "_breaks.vtp");
-  series.push_back(std::make_pair(update->get_cur_time(), base_name(prefix)));
-  write_pvd();
+  std::string failed;   // rank 0: "FILE: reason" of a file it could not write
+  if (me == 0) {
+    breaks.insert(breaks.end(), fresh.begin(), fresh.end());
+    char frame[64];
+    snprintf(frame, sizeof(frame), "_" BIGINT_FORMAT, update->ntimestep);
+    const std::string prefix = stem + frame;
+    failed = write_bonds(all, prefix + "_bonds.vtp");
+    if (failed.empty()) failed = write_breaks(prefix + "_breaks.vtp");
+    if (failed.empty()) {
+      series.push_back(std::make_pair(update->get_cur_time(), base_name(prefix)));
+      failed = write_pvd();
+      if (!failed.empty()) series.pop_back();
+    }
+  }
+  int stop = !failed.empty();
+  MPI_Bcast(&stop, 1, MPI_INT, 0, world);
+  if (stop) error->all(FLERR, ("Dump ice/bond/vtk: cannot write " + failed).c_str());
 }
 
 // Intact bonds (state 0) at the atoms' current places, then every bond broken so far (state 1
 // tensile, 2 shear) where it was when it broke, with its stresses at breakage.
-void DumpIceBondVTK::write_bonds(const std::vector<IceBondValues> &all, const std::string &file)
+std::string DumpIceBondVTK::write_bonds(const std::vector<IceBondValues> &all, const std::string &file)
 {
   const vtkIdType nintact = all.size(), n = nintact + breaks.size();
   vtkSmartPointer<vtkPoints> pts = vtkSmartPointer<vtkPoints>::New();
@@ -164,10 +197,10 @@ void DumpIceBondVTK::write_bonds(const std::vector<IceBondValues> &all, const st
   poly->GetCellData()->AddArray(id1);
   poly->GetCellData()->AddArray(id2);
   for (int k = 0; k < 8; k++) poly->GetCellData()->AddArray(arr[k]);
-  write_polydata(poly, file);
+  return write_polydata(poly, file);
 }
 
-void DumpIceBondVTK::write_breaks(const std::string &file)
+std::string DumpIceBondVTK::write_breaks(const std::string &file)
 {
   const vtkIdType n = breaks.size();
   vtkSmartPointer<vtkPoints> pts = vtkSmartPointer<vtkPoints>::New();
@@ -204,21 +237,29 @@ void DumpIceBondVTK::write_breaks(const std::string &file)
   pd->AddArray(time);
   pd->AddArray(id1);
   pd->AddArray(id2);
-  write_polydata(poly, file);
+  return write_polydata(poly, file);
 }
 
-void DumpIceBondVTK::write_pvd()
+// name.pvd, through name.pvd.tmp: a failed write leaves the previous index
+std::string DumpIceBondVTK::write_pvd()
 {
-  const std::string file = stem + ".pvd";
-  FILE *out = fopen(file.c_str(), "w");
-  if (!out) error->one(FLERR, ("Dump ice/bond/vtk: cannot write " + file).c_str());
-  fprintf(out, "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n");
+  const std::string file = stem + ".pvd", tmp = file + ".tmp";
+  std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n<Collection>\n";
+  char line[1024];
   for (size_t k = 0; k < series.size(); k++) {
-    fprintf(out, "  <DataSet timestep=\"%.10g\" part=\"0\" name=\"bonds\" file=\"%s_bonds.vtp\"/>\n",
-            series[k].first, series[k].second.c_str());
-    fprintf(out, "  <DataSet timestep=\"%.10g\" part=\"1\" name=\"breaks\" file=\"%s_breaks.vtp\"/>\n",
-            series[k].first, series[k].second.c_str());
+    for (int part = 0; part < 2; part++) {
+      snprintf(line, sizeof(line), "  <DataSet timestep=\"%.10g\" part=\"%d\" name=\"%s\" file=\"%s_%s.vtp\"/>\n",
+               series[k].first, part, part ? "breaks" : "bonds", series[k].second.c_str(), part ? "breaks" : "bonds");
+      text += line;
+    }
   }
-  fprintf(out, "</Collection>\n</VTKFile>\n");
-  fclose(out);
+  text += "</Collection>\n</VTKFile>\n";
+  const std::string failed = put_file(tmp, text);
+  if (!failed.empty()) return file + failed.substr(tmp.size());   // named as the .pvd
+  if (rename(tmp.c_str(), file.c_str()) != 0) {
+    const std::string why = file + ": " + strerror(errno);
+    unlink(tmp.c_str());
+    return why;
+  }
+  return "";
 }

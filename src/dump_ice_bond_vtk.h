@@ -36,9 +36,10 @@ class DumpIceBondVTK : public Dump {
   std::vector<IceBreakEvent> breaks;   // rank 0: every break since the dump was defined
   std::vector<std::pair<double, std::string> > series;   // rank 0: (time, file stem) per frame
 
-  void write_bonds(const std::vector<IceBondValues> &, const std::string &);
-  void write_breaks(const std::string &);
-  void write_pvd();
+  // each: "" when written, else "FILE: reason" (rank 0)
+  std::string write_bonds(const std::vector<IceBondValues> &, const std::string &);
+  std::string write_breaks(const std::string &);
+  std::string write_pvd();
 };
 
 }
@@ -55,5 +56,10 @@ The syntax is 'dump ID group ice/bond/vtk N file.pvd'.
 E: Dump ice/bond/vtk requires bond_style ice
 
 Define bond_style ice before the run that uses the dump.
+
+E: Dump ice/bond/vtk: cannot write FILE: ...
+
+A frame or the .pvd index could not be written (e.g. the disk is full); the file is removed
+(the .pvd keeps its previous version) and the run stops.
 
 */

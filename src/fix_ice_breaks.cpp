@@ -2,11 +2,14 @@
 
    fix ID group ice/breaks file NAME
    appends one line per broken bond, in the step it breaks, sorted by step and atom IDs:
-   step time id1 id2 x y z nx ny nz mode sigma tau   (mode 1 tensile, 2 shear). */
+   step time id1 id2 x y z nx ny nz mode sigma tau   (mode 1 tensile, 2 shear).
+   The file is flushed after each step's lines; a failed write stops the run
+   ("Fix ice/breaks: cannot write FILE: <reason>"). */
 
 #include "fix_ice_breaks.h"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -20,6 +23,14 @@ using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
+// 0 if every write to fp went through, else the errno of the failure (-1: unknown)
+int flush_error(FILE *fp)
+{
+  errno = 0;
+  if (fflush(fp) != 0) return errno ? errno : EIO;
+  return ferror(fp) ? -1 : 0;
+}
+
 bool earlier(const IceBreakEvent &a, const IceBreakEvent &b)
 {
   if (a.step != b.step) return a.step < b.step;
@@ -33,6 +44,8 @@ FixIceBreaks::FixIceBreaks(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg != 5 || strcmp(arg[3], "file") != 0)
     error->all(FLERR, "Illegal fix ice/breaks command: expected 'fix ID group ice/breaks file NAME'");
+  name = arg[4];
+  int err = 0;
   if (comm->me == 0) {
     fp = fopen(arg[4], "w");
     if (!fp) {
@@ -40,7 +53,19 @@ FixIceBreaks::FixIceBreaks(LAMMPS *lmp, int narg, char **arg) :
       error->one(FLERR, msg.c_str());
     }
     fprintf(fp, "# bond breaks: step time id1 id2 x y z nx ny nz mode(1 tensile, 2 shear) sigma tau\n");
+    err = flush_error(fp);
   }
+  stop_if_failed(err);
+}
+
+// all ranks: stop if rank 0 could not write the file
+void FixIceBreaks::stop_if_failed(int err)
+{
+  MPI_Bcast(&err, 1, MPI_INT, 0, world);
+  if (!err) return;
+  const std::string msg = "Fix ice/breaks: cannot write " + name + ": " +
+                          (err > 0 ? strerror(err) : "an earlier write to it failed");
+  error->all(FLERR, msg.c_str());
 }
 
 FixIceBreaks::~FixIceBreaks()
@@ -71,12 +96,15 @@ void FixIceBreaks::end_of_step()
   std::vector<IceBreakEvent> all;
   ice_gather_to_root(world, log, cursor, all);
   cursor = log.size();
-  if (comm->me != 0) return;
-  std::sort(all.begin(), all.end(), earlier);
-  for (size_t k = 0; k < all.size(); k++) {
-    const IceBreakEvent &e = all[k];
-    fprintf(fp, BIGINT_FORMAT " %.10g %d %d %.10g %.10g %.10g %.8g %.8g %.8g %d %.8g %.8g\n", e.step,
-            e.time, e.tag_i, e.tag_j, e.x[0], e.x[1], e.x[2], e.n[0], e.n[1], e.n[2], e.mode, e.sigma, e.tau);
+  int err = 0;
+  if (comm->me == 0) {
+    std::sort(all.begin(), all.end(), earlier);
+    for (size_t k = 0; k < all.size(); k++) {
+      const IceBreakEvent &e = all[k];
+      fprintf(fp, BIGINT_FORMAT " %.10g %d %d %.10g %.10g %.10g %.8g %.8g %.8g %d %.8g %.8g\n", e.step,
+              e.time, e.tag_i, e.tag_j, e.x[0], e.x[1], e.x[2], e.n[0], e.n[1], e.n[2], e.mode, e.sigma, e.tau);
+    }
+    err = flush_error(fp);
   }
-  fflush(fp);
+  stop_if_failed(err);
 }

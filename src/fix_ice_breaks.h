@@ -11,6 +11,7 @@ FixStyle(ice/breaks,FixIceBreaks)
 #define LMP_FIX_ICE_BREAKS_H
 
 #include <cstdio>
+#include <string>
 #include "fix.h"
 
 namespace LAMMPS_NS {
@@ -25,8 +26,11 @@ class FixIceBreaks : public Fix {
 
  private:
   FILE *fp;
+  std::string name;   // the file's
   class BondIce *bond;
   size_t cursor;   // events of this rank's log already written
+
+  void stop_if_failed(int);
 };
 
 }
@@ -43,5 +47,9 @@ The syntax is 'fix ID group ice/breaks file NAME'.
 E: Fix ice/breaks requires bond_style ice
 
 Define bond_style ice before the run that uses the fix.
+
+E: Fix ice/breaks: cannot write FILE: ...
+
+The log could not be written (e.g. the disk is full); the run stops.
 
 */

@@ -26,6 +26,7 @@
 #include "error.h"
 #include "force.h"
 #include "ice_args.h"
+#include "ice_restart_section.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -36,17 +37,17 @@ FixWaveIce::FixWaveIce(LAMMPS *lmp, int narg, char **arg) :
   work_ahead(0.0), last_imposed(-1)
 {
   if (narg < 6) error->all(FLERR, "Illegal fix wave/ice command: expected 'fix ID group wave/ice A2 k2 omega [ramp T] [phase P]'");
-  amplitude = force->numeric(FLERR, arg[3]);
-  k = force->numeric(FLERR, arg[4]);
-  omega = force->numeric(FLERR, arg[5]);
+  amplitude = ice_number(error, "fix wave/ice", "A2", arg[3]);
+  k = ice_number(error, "fix wave/ice", "k2", arg[4]);
+  omega = ice_number(error, "fix wave/ice", "omega", arg[5]);
   if (k <= 0.0 || omega <= 0.0) error->all(FLERR, "Illegal fix wave/ice command: k2 and omega must be > 0");
   for (int iarg = 6; iarg < narg; iarg += 2) {
     ice_need_value(error, "fix wave/ice", iarg, narg, arg);
     if (strcmp(arg[iarg], "ramp") == 0) {
-      ramp = force->numeric(FLERR, arg[iarg + 1]);
+      ramp = ice_number(error, "fix wave/ice", "ramp", arg[iarg + 1]);
       if (ramp < 0.0) error->all(FLERR, "Illegal fix wave/ice command: 'ramp' must be >= 0");
     } else if (strcmp(arg[iarg], "phase") == 0) {
-      phase0 = force->numeric(FLERR, arg[iarg + 1]);
+      phase0 = ice_number(error, "fix wave/ice", "phase", arg[iarg + 1]);
     } else {
       ice_unknown_keyword(error, "fix wave/ice", arg[iarg], "ramp, phase");
     }
@@ -162,28 +163,19 @@ double FixWaveIce::total_work(bool with_ahead)
   return all;
 }
 
-// {-1 (this layout; the first value of the earlier one was the start step, >= 0), start step,
-// W with the half step ahead, which the restarted run's setup does not count again}
+// {start step, W with the half step ahead, which the restarted run's setup does not count
+// again} in a section with length and checksum (ice_restart_section.h); the layouts before it
+// (no checksum) are refused
 void FixWaveIce::write_restart(FILE *fp)
 {
-  double list[3] = {-1.0, double(origin), total_work(true)};
-  if (comm->me == 0) {
-    int size = sizeof(list);
-    fwrite(&size, sizeof(int), 1, fp);
-    fwrite(list, sizeof(double), 3, fp);
-  }
+  double list[2] = {double(origin), total_work(true)};
+  if (comm->me == 0) ice_restart_write(fp, list, 2);
 }
 
 void FixWaveIce::restart(char *buf)
 {
-  const double *list = (const double *) buf;
-  if (list[0] >= 0.0) {   // written before the work was kept
-    origin = bigint(list[0]);
-    work = 0.0;
-    if (comm->me == 0) error->warning(FLERR, "Fix wave/ice: the restart file has no work of the field; it counts from 0");
-    return;
-  }
-  origin = bigint(list[1]);
-  work = comm->me == 0 ? list[2] : 0.0;   // summed over the ranks when asked for
+  const double *list = ice_restart_read(buf, 2, "Fix wave/ice", id, error);
+  origin = bigint(list[0]);
+  work = comm->me == 0 ? list[1] : 0.0;   // summed over the ranks when asked for
   last_imposed = update->ntimestep;       // the file's v_y is imposed: setup counts no work
 }
