@@ -8,12 +8,15 @@ Run with ParaView's Python (Debian package paraview):
   e.g. pvpython --force-offscreen-rendering scripts/paraview-wave.py out/wave/case2-1_coarse
 Without a display, run it under xvfb-run. In the ParaView GUI, open RUN/particles_*.vtp (one
 time series) and RUN/bonds.pvd instead; this script sets up the same picture for batch use.
+Bad arguments stop with a one-line message (exit 2), a picture that cannot be written with
+'cannot write FILE: why' (exit 1).
 """
-import argparse
+import errno
 import os
 import sys
 
-from paraview import simple as pv
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # pvpython: find icecli beside it
+import icecli as ic   # noqa: E402
 
 
 def frames(run):
@@ -21,15 +24,19 @@ def frames(run):
 
 
 def main():
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("run")
-    ap.add_argument("--limit", type=float, default=2e-4, help="colour range +-limit of sigma_xx/E")
-    ap.add_argument("--exaggerate", type=float, default=4.0, help="vertical exaggeration")
-    ap.add_argument("--width", type=int, default=2400, help="picture width in pixels")
+    ap = ic.Parser(__doc__)
+    ap.add_argument("run", type=ic.in_dir, help="a run folder of input/wave/wave.in (scripts/run-wave)")
+    ap.add_argument("--limit", type=ic.positive, default=2e-4, help="colour range +-limit of sigma_xx/E")
+    ap.add_argument("--exaggerate", type=ic.positive, default=4.0, help="vertical exaggeration")
+    ap.add_argument("--width", type=ic.number(int, 100), default=2400, help="picture width in pixels (>= 100)")
     a = ap.parse_args()
     steps = frames(a.run)
     if not steps:
-        sys.exit("paraview-wave: no particles_<step>.vtp in %s" % a.run)
+        ap.error("no particles_<step>.vtp in %s" % a.run)
+    try:
+        from paraview import simple as pv
+    except ImportError:
+        ic.fail("needs ParaView's Python: run it with pvpython (Debian package paraview)", 2)
     view = pv.CreateRenderView()
     view.OrientationAxesVisibility = 0
     view.Background = [1, 1, 1]
@@ -88,9 +95,11 @@ def main():
         view.CameraViewUp = [0, 1, 0]
         view.CameraParallelScale = scale
         out = os.path.join(a.run, "paraview_%d.png" % step)
-        pv.SaveScreenshot(out, view, ImageResolution=[a.width, height])
+        with ic.atomic(out) as tmp:
+            if pv.SaveScreenshot(tmp, view, ImageResolution=[a.width, height]) is False:
+                raise OSError(errno.EIO, "ParaView could not save the picture")
         print("paraview-wave: %s" % out)
 
 
 if __name__ == "__main__":
-    main()
+    ic.main(main)

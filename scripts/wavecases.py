@@ -2,7 +2,13 @@
 the table (input/wave/cases.txt), the floe of each case, and the summary of a finished run
 (result.json: alpha, the seed's fragment length, the real fragments, run time).
 
+A run's result.json is written last, atomically, and only by a run that finished (run-wave
+removes the previous run's outputs first, and holds the folder's lock, .run.lock, while it
+runs); read_result() trusts it only if it is complete and newer than the run's log. Floes are
+made under a lock of their own, so two runs that need the same floe make it once.
+
 A module, not a command: `import wavecases` from a script in scripts/."""
+import argparse
 import json
 import math
 import os
@@ -11,29 +17,73 @@ import subprocess
 
 import numpy as np
 
+import icecli as ic
+
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.path.join(ROOT, "build", "bin", "liggghts")
 SIZES = {"fine": (0.075, 0.125), "coarse": (0.15, 0.25)}   # sphere diameters [m]
 
 
+# the keys every result.json holds (summarize()); a result without them is not trusted
+RESULT_KEYS = ("case", "size", "D", "dt", "transmission", "np", "tau_end", "period", "A1", "k2_table", "k2", "A2",
+               "omega", "L", "atoms", "bonds_created", "bonds_broken", "tensile", "shear", "lost", "alpha",
+               "alpha_max", "tau_95", "l_seed", "fragments", "fragments_initial", "fragments_multi",
+               "fragment_length_per_atom", "fragment_length_median_multi", "largest_fragment_atoms",
+               "largest_fragment_length", "loop_s", "wall_s")
+# what a run writes into its folder (removed before a run starts, so that none is left from an earlier one)
+RUN_OUTPUTS = re.compile(r"^(result\.json|fragments\.txt|alpha\.txt|breaks\.txt|log\.liggghts|screen\.txt|bonds\.pvd|"
+                         r"particles_\d+\.vtp|particles_boundingBox_\d+\.vtr|bonds_\d+_(bonds|breaks)\.vtp)$")
+
+
+class Unfinished(Exception):
+    """A run folder whose outputs are not those of a finished run; the text says why."""
+
+
 def cases():
     """Table 1 as {case: {period, omega, A1, k2, A2}}, in the table's order."""
+    path = os.path.join(ROOT, "input", "wave", "cases.txt")
     table = {}
-    for line in open(os.path.join(ROOT, "input", "wave", "cases.txt")):
+    try:
+        lines = open(path).read().splitlines()
+    except OSError as e:
+        ic.fail("cannot read %s: %s" % (path, e.strerror or e))
+    for k, line in enumerate(lines, 1):
         w = line.split()
         if w and not w[0].startswith("#"):
-            table[w[0]] = {"period": float(w[1]), "omega": float(w[2]), "A1": float(w[3]), "k2": float(w[4]),
-                           "A2": float(w[5])}
+            try:
+                v = [float(x) for x in w[1:6]]
+                if len(v) < 5 or not all(math.isfinite(x) and x > 0 for x in v):
+                    raise ValueError
+            except ValueError:
+                ic.fail("%s line %d: expected 'case period omega A1 k2 A2' (numbers > 0)" % (path, k))
+            table[w[0]] = dict(zip(("period", "omega", "A1", "k2", "A2"), v))
+    if not table:
+        ic.fail("%s: no cases" % path)
     return table
+
+
+def tau_end(text):
+    """The argparse type of --tau-end: a number >= 0.25 (the deck runs the travelling wave in
+    whole VTK frames of 0.5 tau, rounded)."""
+    v = ic.number(float, 0, lo_open=True)(text)
+    if v < 0.25:   # the deck's round(2 tau_end) frames: none below 0.25
+        raise argparse.ArgumentTypeError("must be at least 0.25 (the deck runs whole VTK frames of 0.5 tau), "
+                                         "got '%s'" % text)
+    return v
 
 
 def computed_transmission(c, exe=EXE):
     """The case with omega, k2 and A2 from the package's Fox & Squire solver (h = 1 m, H = 100 m)."""
     tool = os.path.join(os.path.dirname(exe), "ice-wave")
-    r = json.loads(subprocess.run([tool, "--period", repr(c["period"]), "--thickness", "1", "--depth", "100",
-                                   "--amplitude", repr(c["A1"]), "--json"], stdout=subprocess.PIPE,
-                                  text=True, check=True).stdout)
-    return dict(c, omega=r["omega"], k2=r["k2"], A2=r["A2"])
+    if not os.access(tool, os.X_OK):
+        ic.fail("--transmission computed needs the tool %s (built with the engine)" % tool)
+    p = subprocess.run([tool, "--period", repr(c["period"]), "--thickness", "1", "--depth", "100",
+                        "--amplitude", repr(c["A1"]), "--json"], stdout=subprocess.PIPE, text=True)
+    try:
+        r = json.loads(p.stdout) if p.returncode == 0 else None
+        return dict(c, omega=float(r["omega"]), k2=float(r["k2"]), A2=float(r["A2"]))
+    except (ValueError, TypeError, KeyError):
+        ic.fail("%s failed for period %g s, A1 = %g m (exit %d)" % (tool, c["period"], c["A1"], p.returncode))
 
 
 def diameters(size):
@@ -48,12 +98,20 @@ def mean_diameter(size):
 
 def make_packing(path, width, height, dmin, dmax, seed, quiet=False, layers=1):
     """A packing from scripts/make-packing at path (quasi-2D, or a 3D slab of `layers` mean
-    diameters in z), made only if it is not there yet."""
-    if not os.path.exists(path):
-        os.makedirs(os.path.dirname(path), exist_ok=True)
-        subprocess.run(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make-packing"), "--width", repr(width),
-                        "--height", repr(height), "--layers", str(layers), "--dmin", repr(dmin), "--dmax", repr(dmax),
-                        "--seed", str(seed), "-o", path], check=True, stdout=subprocess.DEVNULL if quiet else None)
+    diameters in z), made only if it is not there yet. Made under a lock (.NAME.lock beside it):
+    a second process that needs the same packing meanwhile waits and then uses it;
+    make-packing writes it atomically, so nobody reads half a file."""
+    if os.path.isfile(path):
+        return path
+    folder, name = os.path.split(os.path.abspath(path))
+    with ic.Lock(os.path.join(folder, ".%s.lock" % name), wait=True,
+                 waiting="waiting for another process that makes %s" % path):
+        if not os.path.isfile(path):
+            rc = ic.call(["/usr/bin/python3", os.path.join(ROOT, "scripts", "make-packing"), "--width", repr(width),
+                          "--height", repr(height), "--layers", str(layers), "--dmin", repr(dmin), "--dmax",
+                          repr(dmax), "--seed", str(seed), "-o", path], stdout=subprocess.DEVNULL if quiet else None)
+            if rc != 0:
+                ic.fail("could not make the packing %s (scripts/make-packing exit %d)" % (path, rc))
     return path
 
 
@@ -88,19 +146,36 @@ def frames(run):
     return sorted(int(f[10:-4]) for f in os.listdir(run) if f.startswith("particles_") and f[10:-4].isdigit())
 
 
+def read_vtp(path, arrays=()):
+    """A VTK poly data file's points (N x 3) and the named point arrays, as numpy arrays; raises
+    ic.BadFile if it is missing, not VTK XML poly data, or lacks an array."""
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    vtk.vtkObject.GlobalWarningDisplayOff()   # VTK's own multi-line complaints; BadFile says it
+    if not os.path.isfile(path):
+        raise ic.BadFile("no such file %s" % path)
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    p = r.GetOutput()
+    if r.GetErrorCode() or p is None or p.GetPoints() is None:
+        raise ic.BadFile("%s: not a VTK poly data file (empty or truncated?)" % path)
+    out = []
+    for name in arrays:
+        a = p.GetPointData().GetArray(name)
+        if a is None or a.GetNumberOfTuples() != p.GetNumberOfPoints():
+            raise ic.BadFile("%s: no point array '%s'" % (path, name))
+        out.append(vtk_to_numpy(a))
+    return vtk_to_numpy(p.GetPoints().GetData()), out
+
+
 def fragment_table(vtp, length):
     """Fragments of a frame (the c_frag label of compute ice/fragments): rows (label, atoms,
     length), largest first. Length: the x-extent of the fragment's centres on the periodic floe
     (the circle of circumference `length` less its largest empty gap) plus its mean diameter."""
-    import vtk
-    from vtk.util.numpy_support import vtk_to_numpy
-    r = vtk.vtkXMLPolyDataReader()
-    r.SetFileName(vtp)
-    r.Update()
-    p = r.GetOutput()
-    x = vtk_to_numpy(p.GetPoints().GetData())[:, 0] % length
-    lab = vtk_to_numpy(p.GetPointData().GetArray("c_frag")).astype(int)
-    rad = vtk_to_numpy(p.GetPointData().GetArray("radius"))
+    pts, (lab, rad) = read_vtp(vtp, ("c_frag", "radius"))
+    x = pts[:, 0] % length
+    lab = lab.astype(int)
     rows = []
     for f in np.unique(lab):
         xs = np.sort(x[lab == f])
@@ -110,30 +185,41 @@ def fragment_table(vtp, length):
 
 
 def summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
-    """Collect a finished run into run/result.json and run/fragments.txt; returns the summary."""
+    """Collect a finished run: writes run/fragments.txt (atomically) and returns the summary
+    for run/result.json (write_result(), last). Raises Unfinished if the outputs are not those
+    of a finished run (no final 'wave:' line, a missing or truncated file)."""
+    try:
+        return _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt)
+    except (OSError, ValueError, IndexError, ic.BadFile) as e:
+        raise Unfinished("%s: %s" % (run, e.strerror if isinstance(e, OSError) and e.strerror else e))
+
+
+def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
     log = open(os.path.join(run, "log.liggghts"), errors="replace").read()
     final = re.findall(r"^wave: alpha = (\S+) at tau = (\S+), fragment length l = (\S+) m; bonds created (\S+), "
                        r"broken (\S+) \(tensile (\S+), shear (\S+)\), lost (\S+);", log, re.M)
     if not final:
-        raise RuntimeError("%s/log.liggghts has no final 'wave:' line: the run did not finish" % run)
+        raise Unfinished("%s/log.liggghts has no final 'wave:' line: the run did not finish" % run)
     alpha, tau, l_seed, created, broken, tensile, shear, lost = (float(v) for v in final[-1])
     loops = [(float(t), int(n)) for t, n in re.findall(r"^Loop time of (\S+) on \d+ procs for \d+ steps with (\d+) atoms",
                                                     log, re.M)]
     ratio = [float(v) for v in re.findall(r"dt/dt_crit = (\S+):", log)]
     energy = re.findall(r"^wave: energy balance: kinetic \+ rotational \+ bonds \+ contacts = (\S+) J .*work of the "
-                        r"imposed motion (\S+) J, released by broken bonds (\S+) J; residual (\S+) J", log, re.M)
-    a = np.loadtxt(os.path.join(run, "alpha.txt"), ndmin=2)
+                        r"imposed motion (\S+) J, released by broken bonds (\S+) J, dissipated by the contacts (\S+) J; "
+                        r"residual (\S+) J", log, re.M)
+    a = ic.read_table(os.path.join(run, "alpha.txt"), 6, "rows 'tau alpha tensile shear fragments largest'")
     initial = int(a[0, 4])                      # pieces before any break: spheres left without bonds
     a = a[a[:, 0] >= 0.0]                       # the travelling wave (tau >= 0)
     amax = max(float(a[:, 1].max()) if len(a) else 0.0, alpha)   # alpha.txt holds every 100th step
     plateau = float(a[np.argmax(a[:, 1] >= 0.95 * amax), 0]) if amax > 0 and len(a) else 0.0
     L, k2 = (float(v) for v in re.findall(r"^wave: floe length L = (\S+) m, k2 = 2 pi/L = (\S+) 1/m", log, re.M)[-1])
     steps = frames(run)
+    if not steps:
+        raise Unfinished("%s: no particles_<step>.vtp frames" % run)
     frag = fragment_table(os.path.join(run, "particles_%d.vtp" % steps[-1]), L)
-    with open(os.path.join(run, "fragments.txt"), "w") as f:
-        f.write("# fragments at tau = %.3f (compute ice/fragments): label atoms length[m]\n" % tau)
-        for row in frag:
-            f.write("%d %d %.4f\n" % row)
+    ic.write_text(os.path.join(run, "fragments.txt"),
+                  "# fragments at tau = %.3f (compute ice/fragments): label atoms length[m]\n" % tau
+                  + "".join("%d %d %.4f\n" % row for row in frag))
     # crack orientation: a vertical crack cuts bonds whose axis is near horizontal (|n_x| > |n_y|;
     # half of them for randomly oriented breaks)
     rows = [l for l in open(os.path.join(run, "breaks.txt")) if l.strip() and not l.startswith("#")]
@@ -153,20 +239,60 @@ def summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
            "fragment_length_median_multi": float(np.median(lengths[atoms > 1])) if (atoms > 1).any() else 0.0,
            "largest_fragment_atoms": int(atoms.max()), "largest_fragment_length": float(lengths.max()),
            "dt_over_dt_crit": max(ratio) if ratio else None, "loop_s": sum(t for t, _ in loops), "wall_s": wall}
-    if energy:   # the deck's energy balance: E, the work W of the imposed motion, released by breaks, residual
-        e, w, b, r = (float(v) for v in energy[-1])
-        res.update({"energy_J": e, "work_J": w, "released_J": b, "energy_residual_of_work": r / w if w else None})
+    if energy:   # the deck's energy balance: E, the work W of the imposed motion, released by breaks,
+        # dissipated by the contacts, residual
+        e, w, b, d, r = (float(v) for v in energy[-1])
+        res.update({"energy_J": e, "work_J": w, "released_J": b, "dissipated_J": d, "residual_J": r,
+                    "energy_residual_of_work": r / w if w else None})
     return res
 
 
 def write_result(run, res):
-    with open(os.path.join(run, "result.json"), "w") as f:
-        json.dump(res, f, indent=1)
+    """run/result.json, atomically (the last thing a finished run writes)."""
+    ic.write_text(os.path.join(run, "result.json"), json.dumps(res, indent=1))
 
 
-def read_result(run):
+def read_result(run, fresh=True):
+    """The summary of a finished run (run/result.json), or None if there is none. Raises
+    Unfinished if it is unreadable, lacks a key, or (fresh) is older than the run's
+    log.liggghts (a later run into the folder did not finish)."""
     path = os.path.join(run, "result.json")
-    return json.load(open(path)) if os.path.exists(path) else None
+    if not os.path.exists(path):
+        return None
+    try:
+        with open(path) as f:
+            res = json.load(f)
+    except (OSError, ValueError) as e:
+        raise Unfinished("%s is unreadable (%s)" % (path, e.strerror if isinstance(e, OSError) else e))
+    missing = [k for k in RESULT_KEYS if k not in res] if isinstance(res, dict) else ["all"]
+    if missing:
+        raise Unfinished("%s lacks %s" % (path, ", ".join(missing[:3]) + (" ..." if len(missing) > 3 else "")))
+    log = os.path.join(run, "log.liggghts")
+    if fresh and os.path.exists(log) and os.path.getmtime(log) > os.path.getmtime(path):
+        raise Unfinished("%s is older than the log.liggghts beside it: a later run did not finish" % path)
+    return res
+
+
+def lock_run(run):
+    """Take the lock of a run folder (run/.run.lock), or stop (exit 1) if another run holds it."""
+    try:
+        return ic.Lock(os.path.join(run, ".run.lock"))
+    except ic.Busy as e:
+        ic.fail("%s is in use by another run (started by pid %s): wait for it to end, or give another --out"
+                % (run, e))
+
+
+def running(run):
+    """The pid (text) of the run that holds the folder's lock, or None."""
+    return ic.locked(os.path.join(run, ".run.lock"))
+
+
+def clear_run(run):
+    """Remove what an earlier run wrote into the folder (RUN_OUTPUTS), result.json first."""
+    ic.remove(os.path.join(run, "result.json"))
+    for name in sorted(os.listdir(run)):
+        if RUN_OUTPUTS.match(name):
+            ic.remove(os.path.join(run, name))
 
 
 def data_spheres(path):

@@ -1,0 +1,330 @@
+"""What every script in scripts/ shares on its command line: argument checks that say in one
+line what is wrong, a clean stop, writes that happen as a whole or not at all, and locks.
+
+  PROG: what is wrong (see --help)   exit 2  a bad argument or input file (usage error)
+  PROG: what failed                  exit 1  a run or a write failed (runtime failure),
+                                             e.g. 'cannot write FILE: No space left on device'
+  PROG: interrupted                  exit 130  Ctrl-C, SIGTERM or SIGHUP (children stopped too)
+
+Writes go through atomic(): a temporary file in the same folder, renamed over the target
+(os.replace) only once it is complete, so a reader never sees half a file and a failed write
+leaves the old file (or none). Lock() is an flock(2) lock on a file: a run holds the lock of
+its folder for as long as it runs, and its engine inherits it (pass_fds), so the folder stays
+locked even if the script is killed before the engine.
+
+A module, not a command: `import icecli as ic` from a script in scripts/."""
+import argparse
+import contextlib
+import fcntl
+import math
+import os
+import signal
+import subprocess
+import sys
+import tempfile
+
+_UMASK = os.umask(0)
+os.umask(_UMASK)
+
+
+def prog():
+    """The script's name, as messages begin."""
+    name = os.path.basename(sys.argv[0]) if sys.argv and sys.argv[0] else "script"
+    return name[:-3] if name.endswith(".py") else name
+
+
+def fail(message, status=1):
+    """Stop with 'PROG: message' on stderr: status 2 for usage errors, 1 for failures."""
+    sys.stdout.flush()
+    print("%s: %s" % (prog(), message), file=sys.stderr, flush=True)
+    sys.exit(status)
+
+
+def note(message):
+    """A one-line remark on stderr ('PROG: message') that does not stop the script."""
+    sys.stdout.flush()
+    print("%s: %s" % (prog(), message), file=sys.stderr, flush=True)
+
+
+class BadFile(ValueError):
+    """An input file that is missing, empty, garbage or truncated; the text names it."""
+
+
+class Busy(Exception):
+    """A lock held by another process; the text is the holder's pid (or '?')."""
+
+
+class Parser(argparse.ArgumentParser):
+    """argparse with one-line errors: 'PROG: argument --x: what is wrong (see --help)', exit 2."""
+
+    def __init__(self, doc, **kw):
+        super().__init__(description=doc, formatter_class=argparse.RawDescriptionHelpFormatter, **kw)
+
+    def error(self, message):
+        fail("%s (see --help)" % message, 2)
+
+
+def number(kind=float, lo=None, hi=None, lo_open=False, hi_open=False):
+    """An argparse type: a finite number (float or int) in [lo, hi] (or open at either end)."""
+    what = "an integer" if kind is int else "a number"
+    if lo is not None and hi is not None:
+        what += " in %s%g, %g%s" % ("(" if lo_open else "[", lo, hi, ")" if hi_open else "]")
+    elif lo is not None:
+        what += " %s %g" % (">" if lo_open else ">=", lo)
+    elif hi is not None:
+        what += " %s %g" % ("<" if hi_open else "<=", hi)
+
+    def parse(text):
+        try:
+            v = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError("expected %s, got '%s'" % (what, text))
+        if not math.isfinite(v) or (lo is not None and (v < lo or (lo_open and v == lo))) \
+                or (hi is not None and (v > hi or (hi_open and v == hi))):
+            raise argparse.ArgumentTypeError("must be %s, got '%s'" % (what, text))
+        return v
+    parse.__name__ = what
+    return parse
+
+
+positive = number(float, 0, lo_open=True)        # a finite number > 0
+count = number(int, 1)                           # an integer >= 1
+seed = number(int, 0)                            # a random seed: an integer >= 0
+
+
+def listed(item):
+    """An argparse type: a comma-separated list of `item`s."""
+    def parse(text):
+        words = text.split(",")
+        if not all(w.strip() for w in words):
+            raise argparse.ArgumentTypeError("expected a comma-separated list, got '%s'" % text)
+        return [item(w) for w in words]
+    return parse
+
+
+def out_file(text):
+    """An argparse type: the name of a file to write (not an existing folder)."""
+    if os.path.isdir(text):
+        raise argparse.ArgumentTypeError("'%s' is a folder, expected a file name" % text)
+    return text
+
+
+def out_dir(text):
+    """An argparse type: a folder to write into (made if missing; not an existing file)."""
+    if os.path.exists(text) and not os.path.isdir(text):
+        raise argparse.ArgumentTypeError("'%s' is a file, expected a folder" % text)
+    return text
+
+
+def in_file(text):
+    """An argparse type: an existing, readable file."""
+    if not os.path.exists(text):
+        raise argparse.ArgumentTypeError("no such file '%s'" % text)
+    if os.path.isdir(text):
+        raise argparse.ArgumentTypeError("'%s' is a folder, expected a file" % text)
+    if not os.access(text, os.R_OK):
+        raise argparse.ArgumentTypeError("cannot read '%s'" % text)
+    return text
+
+
+def in_dir(text):
+    """An argparse type: an existing folder."""
+    if not os.path.isdir(text):
+        raise argparse.ArgumentTypeError(("'%s' is a file, expected a folder" if os.path.exists(text)
+                                          else "no such folder '%s'") % text)
+    return text
+
+
+def executable(text):
+    """An argparse type: an executable file (the engine, --exe)."""
+    if not (os.path.isfile(text) and os.access(text, os.X_OK)):
+        raise argparse.ArgumentTypeError("'%s' is not an executable file%s" % (
+            text, "" if os.path.exists(text) else " (no such file; build it with scripts/build)"))
+    return text
+
+
+def make_dir(path, target=None):
+    """os.makedirs(path, exist_ok=True), or stop (exit 1): 'cannot make folder PATH: why', or
+    'cannot write TARGET: why' if the folder is made for the file TARGET."""
+    what = "write %s" % target if target else "make folder %s" % path
+    try:
+        os.makedirs(path, exist_ok=True)
+    except FileExistsError:
+        fail("cannot %s: %s is a file, not a folder" % (what, path))
+    except OSError as e:
+        fail("cannot %s: %s" % (what, e.strerror or e))
+
+
+def remove(path):
+    """Remove a file if it is there, or stop: 'cannot remove PATH: why' (exit 1)."""
+    try:
+        os.remove(path)
+    except FileNotFoundError:
+        pass
+    except OSError as e:
+        fail("cannot remove %s: %s" % (path, e.strerror or e))
+
+
+@contextlib.contextmanager
+def atomic(path):
+    """Write `path` as a whole or not at all: yields a temporary name in the same folder (with
+    the same suffix, for writers that go by it, e.g. matplotlib); once the block is done the
+    file is synced and renamed over `path`. On any OSError (a full disk, no permission, `path`
+    a folder) the temporary file is removed and the script stops: 'cannot write PATH: why'."""
+    folder = os.path.dirname(os.path.abspath(path))
+    base, ext = os.path.splitext(os.path.basename(path))
+    make_dir(folder, path)
+    tmp = None
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=".%s." % base, suffix=".tmp" + ext, dir=folder)
+        os.close(fd)
+        os.chmod(tmp, 0o666 & ~_UMASK)       # as open() would make it, not mkstemp's 0600
+        yield tmp
+        fd = os.open(tmp, os.O_RDONLY)
+        try:
+            os.fsync(fd)                      # a full disk may only say so here
+        finally:
+            os.close(fd)
+        os.replace(tmp, path)
+        tmp = None
+    except OSError as e:
+        fail("cannot write %s: %s" % (path, e.strerror or e))
+    finally:
+        if tmp is not None:
+            with contextlib.suppress(OSError):
+                os.remove(tmp)
+
+
+def write_text(path, text):
+    """Write a text file atomically (see atomic())."""
+    with atomic(path) as tmp:
+        with open(tmp, "w") as f:
+            f.write(text)
+
+
+def save_figure(fig, path, **kw):
+    """fig.savefig(path) atomically (see atomic()); the format follows path's suffix."""
+    fmt = os.path.splitext(path)[1][1:] or "png"
+    with atomic(path) as tmp:
+        fig.savefig(tmp, format=fmt, **kw)
+
+
+def read_table(path, columns, what="a table of numbers"):
+    """A whitespace-separated table of finite numbers ('#' comments) with at least `columns`
+    columns, as a 2-D numpy array; raises BadFile naming the file and the line otherwise."""
+    import numpy as np
+    try:
+        with open(path, errors="replace") as f:
+            lines = f.read().splitlines()
+    except OSError as e:
+        raise BadFile("cannot read %s: %s" % (path, e.strerror or e))
+    rows, width = [], None
+    for k, line in enumerate(lines, 1):
+        w = line.split("#", 1)[0].split()
+        if not w:
+            continue
+        try:
+            row = [float(v) for v in w]
+        except ValueError:
+            raise BadFile("%s line %d: expected %s, got '%s'" % (path, k, what, line.strip()[:60]))
+        if len(row) < columns or (width is not None and len(row) != width):
+            raise BadFile("%s line %d: expected %s (%d columns), got %d columns%s"
+                          % (path, k, what, width or columns, len(row), " (truncated?)" if k == len(lines) else ""))
+        if not all(math.isfinite(v) for v in row):
+            raise BadFile("%s line %d: not a finite number: '%s'" % (path, k, line.strip()[:60]))
+        width = len(row)
+        rows.append(row)
+    if not rows:
+        raise BadFile("%s: no rows (expected %s)" % (path, what))
+    return np.array(rows)
+
+
+class Lock:
+    """An exclusive flock(2) lock on the file `path` (made if missing), held until release()
+    or until this process and every child given its descriptor (pass_fds=[lock.fd]) have
+    ended. wait=False: raise Busy(pid of the holder) if another process holds it; wait=True:
+    wait for it, saying `waiting` first if given."""
+
+    def __init__(self, path, wait=False, waiting=None):
+        make_dir(os.path.dirname(os.path.abspath(path)), path)
+        try:
+            self.fd = os.open(path, os.O_RDWR | os.O_CREAT, 0o666)
+        except OSError as e:
+            fail("cannot write %s: %s" % (path, e.strerror or e))
+        try:
+            fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            if not wait:
+                holder = os.pread(self.fd, 32, 0).decode(errors="replace").strip() or "?"
+                os.close(self.fd)
+                raise Busy(holder)
+            if waiting:
+                note(waiting)
+            fcntl.flock(self.fd, fcntl.LOCK_EX)
+        with contextlib.suppress(OSError):      # the holder's pid, for others' messages
+            os.ftruncate(self.fd, 0)
+            os.pwrite(self.fd, b"%d\n" % os.getpid(), 0)
+
+    def release(self):
+        if self.fd is not None:
+            os.close(self.fd)
+            self.fd = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.release()
+
+
+def locked(path):
+    """The pid (text) of the process that holds the Lock on `path`, or None if none does."""
+    if not os.path.exists(path):
+        return None
+    try:
+        Lock(path).release()
+        return None
+    except Busy as e:
+        return str(e)
+
+
+def call(cmd, **kw):
+    """subprocess.call, but an interrupted script stops the child too (SIGTERM, then SIGKILL
+    after 10 s) before it goes on with the interruption."""
+    p = subprocess.Popen(cmd, **kw)
+    try:
+        return p.wait()
+    except BaseException:
+        stop(p)
+        raise
+
+
+def stop(p, grace=10.0):
+    """Stop a child process (subprocess.Popen): SIGTERM, then SIGKILL after `grace` s."""
+    if p.poll() is None:
+        p.terminate()
+        try:
+            p.wait(grace)
+        except subprocess.TimeoutExpired:
+            p.kill()
+            p.wait()
+
+
+def main(fn):
+    """Run a script's main(): SIGTERM and SIGHUP interrupt it as Ctrl-C does; an interruption
+    stops with 'PROG: interrupted' (exit 130), an unexpected I/O error with 'PROG: FILE: why'
+    (exit 1), a closed pipe (| head) quietly; never a traceback for these."""
+    def interrupt(signum, frame):
+        raise KeyboardInterrupt
+    for s in (signal.SIGTERM, signal.SIGHUP):
+        signal.signal(s, interrupt)
+    try:
+        fn()
+    except KeyboardInterrupt:
+        fail("interrupted", 130)
+    except BrokenPipeError:
+        with contextlib.suppress(OSError):
+            os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        sys.exit(1)
+    except OSError as e:
+        fail("%s%s" % ("%s: " % e.filename if e.filename else "", e.strerror or e))
