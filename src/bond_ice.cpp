@@ -547,7 +547,7 @@ void BondIce::compute_bonds()
       if (Breakable && mode != INTACT) {
         broken_.push_back(n);
         nbroken_mode_[mode]++;
-        released_ += lane_energy(n, l);
+        released_ += lane_energy(n, l) + 0.5 * dt * lane_power<Plane>(l, a, b);
         if (log_events_) log_event(l);
         continue;   // removed with all its forces and moments in the step it breaks
       }
@@ -586,6 +586,21 @@ double BondIce::lane_energy(int n, int l) const
   const History h = row_history(n);
   return IceBond::energy(coeffs_[neighbor->bondlist[n][2]], pairing_,
                          Section(atom->radius[hist_->pair(n)[0]], atom->radius[hist_->pair(n)[1]]), B.res[FN][l], h);
+}
+
+// The power of the forces and torques of the bond in lane l on its atoms a, b. A bond that breaks
+// at a step has been stepped to it but no longer acts: velocity Verlet's second half kick of the
+// step leaves its force out, so the energy it releases is its elastic energy then plus the work
+// that half kick would have done, 1/2 dt P (the balance of kinetic and bond energy then holds to
+// second order in dt across a break, as it does for an intact bond).
+template <bool Plane>
+double BondIce::lane_power(int l, int a, int b) const
+{
+  const Batch &B = *batch_;
+  double **v = atom->v, **omega = atom->omega, p = 0.0;
+  for (int k = 0; k < (Plane ? 2 : 3); k++) p += B.res[FI + k][l] * (v[a][k] - v[b][k]);
+  for (int k = Plane ? 2 : 0; k < 3; k++) p += B.res[TI + k][l] * omega[a][k] + B.res[TJ + k][l] * omega[b][k];
+  return p;
 }
 
 // The break of the bond in lane l, for fix ice/breaks and dump ice/bond/vtk.

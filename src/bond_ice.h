@@ -88,6 +88,7 @@ class BondIce : public Bond {
   void log_event(int lane);
   IceBond::History row_history(int n) const;
   double lane_energy(int n, int lane) const;
+  template <bool Plane> double lane_power(int lane, int a, int b) const;
   double released_;               // elastic energy of this rank's bonds broken this step
   template <bool Plane, bool Breakable> void compute_bonds();
   void remove_broken();

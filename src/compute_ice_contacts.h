@@ -10,8 +10,8 @@ ComputeStyle(ice/contacts,ComputeIceContacts)
 #ifndef LMP_COMPUTE_ICE_CONTACTS_H
 #define LMP_COMPUTE_ICE_CONTACTS_H
 
-#include <vector>
 #include "compute.h"
+#include "ice_contact_law.h"
 
 namespace LAMMPS_NS {
 
@@ -23,8 +23,7 @@ class ComputeIceContacts : public Compute {
   void compute_vector();
 
  private:
-  std::vector<double> kn_, kt_;   // per type pair, (itype - 1) * ntypes + jtype - 1
-  int dnum_;                      // history values per contact in the pair style's list
+  IceContactLaw law_;
 };
 
 }

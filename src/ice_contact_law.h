@@ -1,14 +1,21 @@
 /* LIGGGHTS-ICE: the contact law of the seed's Eqs. 1-3 as the decks set it up
    (input/common/contact.in: pair gran hooke/stiffness with fix property/global kn and kt):
-   its stiffnesses, and the pairs of the pair style's neighbor list within reach. Shared by
-   fix check/timestep/ice and compute ice/contacts. */
+   its stiffnesses, the pairs of the pair style's neighbor list within reach, and the touching
+   contacts with their springs. Shared by fix check/timestep/ice, compute ice/contacts and fix
+   ice/contact/energy. */
 
 #ifndef LMP_ICE_CONTACT_LAW_H
 #define LMP_ICE_CONTACT_LAW_H
 
+#include <cmath>
+#include <vector>
+#include "atom.h"
+#include "error.h"
 #include "fix_property_global.h"
+#include "force.h"
 #include "modify.h"
 #include "neigh_list.h"
+#include "pair_gran.h"
 
 namespace LAMMPS_NS {
 
@@ -34,6 +41,57 @@ void ice_for_pairs_within(const NeighList *list, double **x, const double *radiu
       if (rsq < reach * reach) f(i, j, jj, rsq);
     }
   }
+}
+
+// The contact law's stiffnesses K^n, K^s per type pair, index (itype - 1) ntypes + jtype - 1,
+// and the number of history values per contact (the tangential spring first), or stop naming
+// what the caller (a style) needs.
+struct IceContactLaw {
+  std::vector<double> kn, kt;
+  int dnum;
+  void init(LAMMPS *lmp, const char *caller)
+  {
+    Force *force = lmp->force;
+    Error *error = lmp->error;
+    PairGran *pair = force->pair ? dynamic_cast<PairGran *>(force->pair) : NULL;
+    if (!pair || !pair->is_history() || pair->dnum_pair() != 3) {
+      const std::string msg = std::string(caller) + " requires the contact law of input/common/contact.in: "
+                              "pair_style gran model hooke/stiffness tangential history";
+      error->all(FLERR, msg.c_str());
+    }
+    dnum = pair->dnum();
+    const int n = lmp->atom->ntypes;
+    FixPropertyGlobal *fkn = ice_contact_stiffness(lmp->modify, n, "kn", caller);
+    FixPropertyGlobal *fkt = ice_contact_stiffness(lmp->modify, n, "kt", caller);
+    if (!fkn || !fkt) {
+      const std::string msg = std::string(caller) + " requires the contact stiffnesses kn and kt "
+                              "(fix property/global kn/kt peratomtypepair)";
+      error->all(FLERR, msg.c_str());
+    }
+    kn.resize(n * n);
+    kt.resize(n * n);
+    for (int a = 0; a < n; a++)
+      for (int b = 0; b < n; b++) {
+        kn[a * n + b] = fkn->compute_array(a, b) / force->nktv2p;
+        kt[a * n + b] = fkt->compute_array(a, b) / force->nktv2p;
+      }
+  }
+};
+
+// f(i, j, t, un, d, s) for every touching pair of the pair style's list: t its type-pair index,
+// un = r_i + r_j - d the overlap (Eq. 1), s the tangential spring (Eqs. 2-3, NULL without history)
+template <class F> void ice_for_contacts(LAMMPS *lmp, const IceContactLaw &law, F f)
+{
+  const NeighList *list = lmp->force->pair->list;
+  const NeighList *hist = lmp->force->pair->listgranhistory;
+  if (!list) return;
+  const int *type = lmp->atom->type, ntypes = lmp->atom->ntypes;
+  const double *radius = lmp->atom->radius;
+  ice_for_pairs_within(list, lmp->atom->x, radius, 0.0, [&](int i, int j, int jj, double rsq) {
+    const double d = std::sqrt(rsq);
+    f(i, j, (type[i] - 1) * ntypes + type[j] - 1, radius[i] + radius[j] - d, d,
+      hist ? hist->firstdouble[i] + law.dnum * jj : (const double *) NULL);
+  });
 }
 
 }  // namespace LAMMPS_NS

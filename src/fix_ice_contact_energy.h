@@ -1,0 +1,65 @@
+/* LIGGGHTS-ICE: fix ice/contact/energy, the energy the contacts of Eqs. 1-3 take out of the
+   system (slip, and the springs of contacts that part), for the energy balance.
+   Doc: docs/styles/fix_ice_contact_energy.md */
+
+#ifdef FIX_CLASS
+
+FixStyle(ice/contact/energy,FixIceContactEnergy)
+
+#else
+
+#ifndef LMP_FIX_ICE_CONTACT_ENERGY_H
+#define LMP_FIX_ICE_CONTACT_ENERGY_H
+
+#include "fix.h"
+#include "ice_contact_law.h"
+
+namespace LAMMPS_NS {
+
+class FixIceContactEnergy : public Fix {
+ public:
+  FixIceContactEnergy(class LAMMPS *, int, char **);
+  ~FixIceContactEnergy();
+  int setmask();
+  void init();
+  void setup(int);
+  void pre_force(int);
+  void post_force(int);
+  double compute_vector(int);
+  void write_restart(FILE *);
+  void restart(char *);
+
+  void grow_arrays(int);
+  void copy_arrays(int, int, int);
+  void set_arrays(int);
+  int pack_exchange(int, double *);
+  int unpack_exchange(int, double *);
+  double memory_usage();
+
+ private:
+  IceContactLaw law_;
+  double work_;      // this rank's share of the work of the contact forces on the atoms [J]
+  double stored0_;   // the contacts' elastic energy when the fix started [J]
+  double **prev_;    // per atom: contact force and torque at the last force evaluation
+  double **moved_;   // per atom: v and omega of the step (the half-step values that moved it)
+  bigint last_;      // the step whose contact forces prev_ holds
+  void contact_forces(double **out, double &stored);
+  double stored_now();
+};
+
+}
+
+#endif
+#endif
+
+/* ERROR/WARNING messages:
+
+E: Illegal fix ice/contact/energy command: ...
+
+The fix takes no arguments beyond 'fix ID group ice/contact/energy'.
+
+E: Fix ice/contact/energy requires ...
+
+The contact law of input/common/contact.in is needed (see compute ice/contacts).
+
+*/
