@@ -5,7 +5,11 @@
      ice-covered:     (D k^4 + rho_w g - m omega^2) k tanh(k H) = rho_w omega^2,
                       D = E h^3 / (12 (1 - nu^2)) (flexural rigidity), m = rho_i h (mass per area)
 
-   Real positive roots (the propagating waves k1 and k2) by safeguarded Newton iteration. */
+   Real positive roots (the propagating waves k1 and k2) by safeguarded Newton iteration. In deep
+   water (kH large) tanh(kH) is exactly 1 and the relations become omega^2 = g k and
+   (D k^4 + rho_w g - m omega^2) k = rho_w omega^2; in the long-wave limit (kH small) both give
+   omega / k -> sqrt(g H). The model needs m omega^2 < rho_w g (Sea::net_restoring() > 0): the
+   modes of src/ice_wave_transmission.h are those of Fox & Squire (1990) for that case. */
 
 #ifndef LMP_ICE_WAVE_DISPERSION_H
 #define LMP_ICE_WAVE_DISPERSION_H
@@ -24,6 +28,8 @@ struct Sea {
   double E, nu;   // ice Young's modulus [Pa], Poisson ratio
   double rho_i, rho_w;
   double flexural_rigidity() const { return E * h * h * h / (12.0 * (1.0 - nu * nu)); }
+  // rho_w g - m omega^2: buoyancy less the plate's inertia, the k^0 term of the ice relation
+  double net_restoring() const { return rho_w * GRAVITY - rho_i * h * omega * omega; }
 };
 
 // f(k) and f'(k) of a dispersion relation written as f(k) = 0.
@@ -38,7 +44,7 @@ inline double ice_covered(const Sea &s, double k, double &dfdk)
 {
   const double D = s.flexural_rigidity(), w2 = s.omega * s.omega;
   const double t = std::tanh(k * s.H);
-  const double a = D * k * k * k * k + s.rho_w * GRAVITY - s.rho_i * s.h * w2;
+  const double a = D * k * k * k * k + s.net_restoring();
   const double g = k * t;
   dfdk = 4.0 * D * k * k * k * g + a * (t + k * s.H * (1.0 - t * t));
   return a * g - s.rho_w * w2;
@@ -71,6 +77,15 @@ double positive_root(const Sea &s, F f)
 
 inline double k_open(const Sea &s) { return positive_root(s, open_water); }
 inline double k_ice(const Sea &s) { return positive_root(s, ice_covered); }
+
+// |f / (k f')|: the relative size of the Newton step left at k, the relative error of a root.
+template <class F>
+double root_error(const Sea &s, F f, double k)
+{
+  double d;
+  const double v = f(s, k, d);
+  return std::fabs(v / (k * d));
+}
 
 }  // namespace IceWave
 
