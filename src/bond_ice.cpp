@@ -13,6 +13,7 @@
 #include "domain.h"
 #include "error.h"
 #include "fix_ice_bond_history.h"
+#include "fix_ice_contact_energy.h"
 #include "ice_args.h"
 #include "force.h"
 #include "memory.h"
@@ -251,7 +252,8 @@ inline Vec atom_vec(double **array, int i) { return Vec(array[i][0], array[i][1]
 }  // namespace
 
 BondIce::BondIce(LAMMPS *lmp) :
-  Bond(lmp), pairing_(SEED), quasi2d_(false), breakable_(true), seed_(12345), hist_(NULL),
+  Bond(lmp), pairing_(SEED), quasi2d_(false), plane_groupbits_(0), contact_ledger_(NULL), breakable_(true),
+  seed_(12345), hist_(NULL),
   log_events_(false), batch_(new Batch()), records_at_(NULL)
 {
   writedata = 0;   // coefficients come from the deck: a data file with 'Bond Coeffs' would need
@@ -436,6 +438,7 @@ double BondIce::strength_factor(int type, int tag_lo, int tag_hi) const
 
 void BondIce::compute(int eflag, int vflag)
 {
+  if (contact_ledger_) contact_ledger_->tally();
   if (eflag || vflag) ev_setup(eflag, vflag);
   else evflag = 0;
   if (update->setupflag) {

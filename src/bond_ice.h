@@ -60,6 +60,10 @@ class BondIce : public Bond {
   const std::vector<IceBreakEvent> &event_log() const { return event_log_; }
   void bond_values(int n, IceBondValues &out);   // entry n of neighbor->bondlist, now
   bool quasi2d() const { return quasi2d_; }
+  // fix ice/contact/energy reads the contacts' forces and torques on the atoms where the bonds'
+  // compute starts: the engine clears the forces before the pair style and adds the bonds'
+  // after it, and the atoms still have the velocities that moved them.
+  void tally_contacts_with(class FixIceContactEnergy *fix) { contact_ledger_ = fix; }
   const IceBond::Coeffs &coeffs(int type) const { return coeffs_[type]; }
   int pairing() const { return pairing_; }
   double strength_factor(int type, int tag_lo, int tag_hi) const;
@@ -68,6 +72,7 @@ class BondIce : public Bond {
   int pairing_;          // IceBond::SEED or IceBond::POTYONDY
   bool quasi2d_;         // a single layer in x-y: IceBond::step_plane
   int plane_groupbits_;  // quasi2d: the groups of the fixes ice/2d
+  class FixIceContactEnergy *contact_ledger_;
   bool breakable_;       // evaluate Eqs. 9-10 and break bonds
   int seed_;             // for per-bond random strengths
   std::vector<IceBond::Coeffs> coeffs_;

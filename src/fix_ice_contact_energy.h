@@ -23,9 +23,8 @@ class FixIceContactEnergy : public Fix {
   int setmask();
   void init();
   void setup(int);
-  void pre_force(int);
-  void post_force(int);
   double compute_vector(int);
+  void tally();   // called by bond_style ice where its compute starts
   void write_restart(FILE *);
   void restart(char *);
 
@@ -38,12 +37,10 @@ class FixIceContactEnergy : public Fix {
 
  private:
   IceContactLaw law_;
+  class BondIce *bond_;
   double work_;      // this rank's share of the work of the contact forces on the atoms [J]
   double stored0_;   // the contacts' elastic energy when the fix started [J]
   double **prev_;    // per atom: contact force and torque at the last force evaluation
-  double **moved_;   // per atom: v and omega of the step (the half-step values that moved it)
-  bigint last_;      // the step whose contact forces prev_ holds
-  void contact_forces(double **out, double &stored);
   double stored_now();
 };
 
@@ -60,6 +57,7 @@ The fix takes no arguments beyond 'fix ID group ice/contact/energy'.
 
 E: Fix ice/contact/energy requires ...
 
-The contact law of input/common/contact.in is needed (see compute ice/contacts).
+The contact law of input/common/contact.in is needed (see compute ice/contacts), and
+bond_style ice, which hands the fix the pair style's forces.
 
 */
