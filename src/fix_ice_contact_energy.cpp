@@ -76,8 +76,8 @@ double FixIceContactEnergy::stored_now()
   return all;
 }
 
-// The run's setup: U_c0 if the fix is new, and the contact forces of the setup's force
-// evaluation (the setup adds no work: the first half of the first step's trapezoid).
+// The run's setup: U_c0 if the fix is new (the setup's force evaluation has called tally(),
+// which keeps its forces for the first step's trapezoid and adds no work).
 void FixIceContactEnergy::setup(int)
 {
   if (std::isnan(stored0_)) stored0_ = stored_now();
@@ -86,6 +86,7 @@ void FixIceContactEnergy::setup(int)
 // At each force evaluation: the step's work 1/2 dt (F^n + F^{n+1}) . v^{n+1/2}, with the torques.
 void FixIceContactEnergy::tally()
 {
+  if (atom->nlocal == 0) return;
   // the engine's per-atom arrays are contiguous: f[i] = f[0] + 3 i (prev_: 6 i)
   const double *f = atom->f[0], *torque = atom->torque[0], *v = atom->v[0], *omega = atom->omega[0];
   double *p = prev_[0], dw = 0.0;

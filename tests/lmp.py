@@ -10,6 +10,19 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 MPIRUN = ["mpirun", "--allow-run-as-root", "--oversubscribe"]
 
 
+# The start of a small test scene: the seed's material, bonded granular atoms in an empty box
+# (input/common/empty_box.data, room for 16 bonds per atom), for decks written by the tests.
+EMPTY_SCENE = """include input/common/seed_ice.in
+atom_style hybrid granular molecular
+atom_modify map array
+boundary f f f
+newton off on
+communicate single vel yes
+units si
+read_data input/common/empty_box.data
+"""
+
+
 def binary():
     exe = os.environ.get("LIGGGHTS")
     if not exe or not os.access(exe, os.X_OK):

@@ -18,15 +18,7 @@ import os
 import tempfile
 import lmp
 
-DECK = """include input/common/seed_ice.in
-atom_style hybrid granular molecular
-atom_modify map array
-boundary f f f
-newton off on
-communicate single vel yes
-units si
-read_data input/common/empty_box.data
-change_box all x final -0.5 0.5 y final -0.5 0.5 z final -0.5 0.5
+DECK = lmp.EMPTY_SCENE + """change_box all x final -0.5 0.5 y final -0.5 0.5 z final -0.5 0.5
 create_atoms 1 single 0.0 0.0 0.0
 create_atoms 1 single 0.1 0.0 0.0
 create_atoms 1 single 0.0 0.1 0.0

@@ -7,15 +7,7 @@ import os
 import tempfile
 import lmp
 
-BASE = """include input/common/seed_ice.in
-atom_style hybrid granular molecular
-atom_modify map array
-boundary f f f
-newton off on
-communicate single vel yes
-units si
-read_data input/common/empty_box.data
-create_atoms 1 single -0.05 0 0
+BASE = lmp.EMPTY_SCENE + """create_atoms 1 single -0.05 0 0
 create_atoms 1 single 0.05 0 0
 set atom * diameter 0.1 density 922.5
 include input/common/contact.in

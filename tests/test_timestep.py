@@ -80,15 +80,7 @@ for frac in (0.3, 0.97):
               % (frac, m.group(2) if m else "?", err))
 
 # nothing bonded, touching or within reach: no critical step, and not called stable
-FREE = """include input/common/seed_ice.in
-atom_style hybrid granular molecular
-atom_modify map array
-boundary f f f
-newton off on
-communicate single vel yes
-units si
-read_data input/common/empty_box.data
-create_atoms 1 single -0.3 0 0
+FREE = lmp.EMPTY_SCENE + """create_atoms 1 single -0.3 0 0
 create_atoms 1 single 0.3 0 0
 set atom * diameter 0.1 density 922.5
 include input/common/contact.in

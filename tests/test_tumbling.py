@@ -20,15 +20,7 @@ import lmp
 RHO, W = 922.5, 2.0
 RADII = [0.05, 0.054, 0.046, 0.05]
 
-DECK = """include input/common/seed_ice.in
-atom_style hybrid granular molecular
-atom_modify map array
-boundary f f f
-newton off on
-communicate single vel yes
-units si
-read_data input/common/empty_box.data
-{atoms}
+DECK = lmp.EMPTY_SCENE + """{atoms}
 include input/common/contact.in
 bond_style ice
 bond_coeff 1 ${{kn}} ${{ks}} ${{sigma_max}} ${{tau_max}}
