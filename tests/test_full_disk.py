@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A full disk stops the run with "WRITER: cannot write FILE: No space left on device" and a
 non-zero exit, for every writer the package's decks use, instead of a crash or an exit 0 with
-truncated files (patches/0004, patches/0005, dump ice/bond/vtk, fix ice/breaks).
+truncated files (patches/0004, 0005 and 0006, dump ice/bond/vtk, fix ice/breaks).
 
 The deck is input/examples/plate_tension.in (with 'restart 1000' added), each writer's files in
 a folder of their own. A reference run with every folder on the normal disk measures what each
@@ -29,6 +29,8 @@ WRITERS = {
     "fix print": ("d_print", "Fix print", r"stress_strain\.txt", "stress_strain.txt"),
     "log file": ("d_log", "Log file", r"log\.liggghts", "log.liggghts"),
     "restart": ("d_restart", "Restart file", r"r\.\d+\.restart", "r.2000.restart"),
+    "dump local (text)": ("d_local", "Dump local", r"bonds_\d+\.txt", "bonds_200.txt"),
+    "dump custom (text)": ("d_text", "Dump text", r"atoms\.txt", "atoms.txt"),
 }
 ENV = dict(os.environ, OMPI_MCA_pml="ob1", OMPI_MCA_ess_singleton_isolated="1")   # faster serial start
 
@@ -38,7 +40,10 @@ for old, new in (("log ${out}/log.liggghts", "log ${d_log}/log.liggghts"),
                  ("${out}/particles_*.vtp", "${d_particles}/particles_*.vtp"),
                  ("${out}/bonds.pvd", "${d_bonds}/bonds.pvd"),
                  ("${out}/breaks.txt", "${d_breaks}/breaks.txt"),
-                 ("\nrun 3000\n", "\nrestart 1000 ${d_restart}/r.*.restart\nrun 3000\n")):
+                 ("\nrun 3000\n", "\nrestart 1000 ${d_restart}/r.*.restart\n"
+                  "compute bl all ice/bond/local fn sigma\n"
+                  "dump local all local ${dump_every} ${d_local}/bonds_*.txt c_bl[1] c_bl[2]\n"
+                  "dump text all custom ${dump_every} ${d_text}/atoms.txt id x y\nrun 3000\n")):
     assert deck_text.count(old) == 1, old
     deck_text = deck_text.replace(old, new)
 
