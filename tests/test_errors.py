@@ -129,3 +129,15 @@ tilted = BASE.replace("create_atoms 1 single 0.05 0 0", "create_atoms 1 single 0
 rc, out = run(tilted)
 lmp.check(rc != 0 and "the bond of atoms 1 and 2 is not in the x-y plane" in out,
           "a quasi2d bond out of the x-y plane stops the run" + ("" if rc else ":\n" + out[-800:]))
+
+# an atom that leaves the box stops the package's decks (thermo_modify lost error; the engine's
+# default, lost ignore, went on without a word): the plate example with a free sphere thrown out of
+# its box during the run (the engine's check compares thermo outputs: an atom lost before the
+# first goes unseen)
+plate = open("input/examples/plate_tension.in").read()
+assert plate.count("\nrun 3000\n") == 1
+thrown = plate.replace("\nrun 3000\n", "\nset atom 230 y 2.2 vy 50.0\nrun 3000\n")
+thrown = thrown.replace("variable out   index out/example", "variable out   index out/test_errors_lost")
+rc, out = run(thrown)
+lmp.check(rc != 0 and "Lost atoms" in out, "a sphere thrown out of the plate example's box stops the run (Lost atoms)"
+          + ("" if rc else ":\n" + out[-800:]))
