@@ -9,7 +9,6 @@
 
 #include "compute_ice_contacts.h"
 
-#include <cmath>
 #include "atom.h"
 #include "error.h"
 #include "force.h"
@@ -41,13 +40,7 @@ void ComputeIceContacts::init()
 void ComputeIceContacts::compute_vector()
 {
   invoked_vector = update->ntimestep;
-  const int nlocal = atom->nlocal;
-  double mine[3] = {0.0, 0.0, 0.0};
-  ice_for_contacts(lmp, law_, [&](int i, int j, int t, double un, double, const double *s) {
-    const double w = j < nlocal ? 1.0 : 0.5;
-    mine[0] += w * 0.5 * law_.kn[t] * un * un;
-    if (s) mine[1] += w * 0.5 * law_.kt[t] * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
-    mine[2] += w;
-  });
+  double mine[3];
+  ice_contact_energy(lmp, law_, mine);
   MPI_Allreduce(mine, vector, 3, MPI_DOUBLE, MPI_SUM, world);
 }

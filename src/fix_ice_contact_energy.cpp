@@ -65,13 +65,9 @@ void FixIceContactEnergy::init()
 // The contacts' elastic energy (as compute ice/contacts), all ranks.
 double FixIceContactEnergy::stored_now()
 {
-  const int nlocal = atom->nlocal;
-  double mine = 0.0, all = 0.0;
-  ice_for_contacts(lmp, law_, [&](int, int j, int t, double un, double, const double *s) {
-    const double w = j < nlocal ? 1.0 : 0.5;
-    mine += w * (0.5 * law_.kn[t] * un * un +
-                 (s ? 0.5 * law_.kt[t] * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]) : 0.0));
-  });
+  double parts[3], all = 0.0;
+  ice_contact_energy(lmp, law_, parts);
+  const double mine = parts[0] + parts[1];
   MPI_Allreduce(&mine, &all, 1, MPI_DOUBLE, MPI_SUM, world);
   return all;
 }

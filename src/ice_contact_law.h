@@ -78,19 +78,29 @@ struct IceContactLaw {
   }
 };
 
-// f(i, j, t, un, d, s) for every touching pair of the pair style's list: t its type-pair index,
-// un = r_i + r_j - d the overlap (Eq. 1), s the tangential spring (Eqs. 2-3, NULL without history)
-template <class F> void ice_for_contacts(LAMMPS *lmp, const IceContactLaw &law, F f)
+// This rank's share of the elastic energy stored in the touching contacts of the pair style's
+// list: out[0] the normal springs, sum of 1/2 K^n (u^n)^2 with u^n = r_i + r_j - d (Eq. 1),
+// out[1] the tangential ones, 1/2 K^s |s|^2 with s the contact's spring (Eqs. 2-3, the pair
+// style's history), out[2] the touching pairs. With newton off a pair of an atom and a ghost is
+// held on both ranks (or both sides of a periodic boundary): it counts one half on each.
+inline void ice_contact_energy(LAMMPS *lmp, const IceContactLaw &law, double out[3])
 {
+  out[0] = out[1] = out[2] = 0.0;
   const NeighList *list = lmp->force->pair->list;
   const NeighList *hist = lmp->force->pair->listgranhistory;
   if (!list) return;
-  const int *type = lmp->atom->type, ntypes = lmp->atom->ntypes;
+  const int *type = lmp->atom->type, ntypes = lmp->atom->ntypes, nlocal = lmp->atom->nlocal;
   const double *radius = lmp->atom->radius;
   ice_for_pairs_within(list, lmp->atom->x, radius, 0.0, [&](int i, int j, int jj, double rsq) {
-    const double d = std::sqrt(rsq);
-    f(i, j, (type[i] - 1) * ntypes + type[j] - 1, radius[i] + radius[j] - d, d,
-      hist ? hist->firstdouble[i] + law.dnum * jj : (const double *) NULL);
+    const int t = (type[i] - 1) * ntypes + type[j] - 1;
+    const double w = j < nlocal ? 1.0 : 0.5;
+    const double un = radius[i] + radius[j] - std::sqrt(rsq);
+    out[0] += w * 0.5 * law.kn[t] * un * un;
+    if (hist) {
+      const double *s = hist->firstdouble[i] + law.dnum * jj;
+      out[1] += w * 0.5 * law.kt[t] * (s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    }
+    out[2] += w;
   });
 }
 
