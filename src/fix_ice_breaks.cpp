@@ -9,7 +9,6 @@
 #include "fix_ice_breaks.h"
 
 #include <algorithm>
-#include <cerrno>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -18,19 +17,12 @@
 #include "error.h"
 #include "force.h"
 #include "ice_gather.h"
+#include "io_check.h"   // the engine's checked writes (patches/0005)
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 namespace {
-// 0 if every write to fp went through, else the errno of the failure (-1: unknown)
-int flush_error(FILE *fp)
-{
-  errno = 0;
-  if (fflush(fp) != 0) return errno ? errno : EIO;
-  return ferror(fp) ? -1 : 0;
-}
-
 bool earlier(const IceBreakEvent &a, const IceBreakEvent &b)
 {
   if (a.step != b.step) return a.step < b.step;
@@ -53,19 +45,9 @@ FixIceBreaks::FixIceBreaks(LAMMPS *lmp, int narg, char **arg) :
       error->one(FLERR, msg.c_str());
     }
     fprintf(fp, "# bond breaks: step time id1 id2 x y z nx ny nz mode(1 tensile, 2 shear) sigma tau\n");
-    err = flush_error(fp);
+    err = IOCheck::flush_error(fp);
   }
-  stop_if_failed(err);
-}
-
-// all ranks: stop if rank 0 could not write the file
-void FixIceBreaks::stop_if_failed(int err)
-{
-  MPI_Bcast(&err, 1, MPI_INT, 0, world);
-  if (!err) return;
-  const std::string msg = "Fix ice/breaks: cannot write " + name + ": " +
-                          (err > 0 ? strerror(err) : "an earlier write to it failed");
-  error->all(FLERR, msg.c_str());
+  IOCheck::stop_if_failed(error, world, err, "Fix ice/breaks", name);
 }
 
 FixIceBreaks::~FixIceBreaks()
@@ -104,7 +86,7 @@ void FixIceBreaks::end_of_step()
       fprintf(fp, BIGINT_FORMAT " %.10g %d %d %.10g %.10g %.10g %.8g %.8g %.8g %d %.8g %.8g\n", e.step,
               e.time, e.tag_i, e.tag_j, e.x[0], e.x[1], e.x[2], e.n[0], e.n[1], e.n[2], e.mode, e.sigma, e.tau);
     }
-    err = flush_error(fp);
+    err = IOCheck::flush_error(fp);
   }
-  stop_if_failed(err);
+  IOCheck::stop_if_failed(error, world, err, "Fix ice/breaks", name);
 }

@@ -29,8 +29,6 @@ class FixIceBreaks : public Fix {
   std::string name;   // the file's
   class BondIce *bond;
   size_t cursor;   // events of this rank's log already written
-
-  void stop_if_failed(int);
 };
 
 }
