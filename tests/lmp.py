@@ -23,6 +23,12 @@ read_data input/common/empty_box.data
 """
 
 
+def mpi_start_failed(text):
+    """True if Open MPI failed before the engine started (e.g. a singleton's session directory
+    under load): such a run says nothing about the deck and is run again."""
+    return "ORTE_ERROR_LOG" in text and "LIGGGHTS (Version" not in text
+
+
 def binary():
     exe = os.environ.get("LIGGGHTS")
     if not exe or not os.access(exe, os.X_OK):

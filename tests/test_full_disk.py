@@ -53,12 +53,15 @@ def run(out, folders):
     cmd = [lmp.binary(), "-in", deck, "-log", "none", "-var", "out", out]
     for var, _, _, _ in WRITERS.values():
         cmd += ["-var", var, folders.get(var, out)]
-    try:
-        p = subprocess.run(cmd, cwd=lmp.ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                           errors="replace", timeout=300, env=ENV)
-        return p.returncode, p.stdout
-    except subprocess.TimeoutExpired:
-        return "timeout", ""
+    for attempt in range(3):
+        try:
+            p = subprocess.run(cmd, cwd=lmp.ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                               errors="replace", timeout=300, env=ENV)
+        except subprocess.TimeoutExpired:
+            return "timeout", ""
+        if not lmp.mpi_start_failed(p.stdout):
+            break
+    return p.returncode, p.stdout
 
 
 def mounted(path):

@@ -78,12 +78,15 @@ def fnv1a(data, h=14695981039346656037):
 
 def run(deck, restart):
     cmd = [lmp.binary(), "-in", deck, "-log", "none", "-var", "file", restart]
-    try:
-        p = subprocess.run(cmd, cwd=lmp.ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                           text=True, errors="replace", timeout=60, env=ENV)
-        return p.returncode, p.stdout
-    except subprocess.TimeoutExpired:
-        return "timeout", ""
+    for attempt in range(3):
+        try:
+            p = subprocess.run(cmd, cwd=lmp.ROOT, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
+                               text=True, errors="replace", timeout=60, env=ENV)
+        except subprocess.TimeoutExpired:
+            return "timeout", ""
+        if not lmp.mpi_start_failed(p.stdout):
+            break
+    return p.returncode, p.stdout
 
 
 def frames(data):
