@@ -31,8 +31,11 @@ RESULT_KEYS = ("case", "size", "D", "dt", "transmission", "np", "tau_end", "peri
                "fragment_length_per_atom", "fragment_length_median_multi", "largest_fragment_atoms",
                "largest_fragment_length", "loop_s", "wall_s")
 # what a run writes into its folder (removed before a run starts, so that none is left from an earlier one)
-RUN_OUTPUTS = re.compile(r"^(result\.json|fragments\.txt|alpha\.txt|breaks\.txt|log\.liggghts|screen\.txt|bonds\.pvd|"
-                         r"particles_\d+\.vtp|particles_boundingBox_\d+\.vtr|bonds_\d+_(bonds|breaks)\.vtp)$")
+# (with the VTK files of earlier versions: particles_*.vtp, bonds.pvd)
+RUN_OUTPUTS = re.compile(r"^(result\.json|fragments\.txt|alpha\.txt|breaks\.txt|log\.liggghts|screen\.txt|run\.pvd|"
+                         r"run_\d+_(particles|bonds|breaks|cracks)\.vtp|frames\.png|figure_.*\.png|paraview_.*\.png|"
+                         r"bonds\.pvd|particles_\d+\.vtp|particles_boundingBox_\d+\.vtr|bonds_\d+_(bonds|breaks)\.vtp)$")
+PARTS = ("particles", "bonds", "breaks", "cracks")   # the parts of a frame of dump ice/vtk
 
 
 class Unfinished(Exception):
@@ -141,9 +144,43 @@ def run_dir(case, size, transmission="seed", root=None, dt_factor=1.0):
         case, size, "_computed" if transmission == "computed" else "", "_dt%g" % dt_factor if dt_factor != 1 else ""))
 
 
+class Frame:
+    """One frame of a run's run.pvd (dump ice/vtk): its time value (tau in the wave deck), step
+    and the path of each part (PARTS)."""
+
+    def __init__(self, time, step, parts):
+        self.time, self.step, self.parts = time, step, parts
+
+
 def frames(run):
-    """The steps of the particles_<step>.vtp frames of a run, in order."""
-    return sorted(int(f[10:-4]) for f in os.listdir(run) if f.startswith("particles_") and f[10:-4].isdigit())
+    """The frames that RUN/run.pvd lists, in time order ([] when it has none); raises ic.BadFile
+    if run.pvd is not a VTK collection or misses a part of a frame."""
+    import xml.etree.ElementTree as ET
+    pvd = os.path.join(run, "run.pvd")
+    if not os.path.isfile(pvd):
+        return []
+    try:
+        sets = ET.parse(pvd).getroot().findall("./Collection/DataSet")
+    except ET.ParseError as e:
+        raise ic.BadFile("%s: not a VTK collection (%s)" % (pvd, e))
+    by_time = {}
+    for d in sets:
+        m = re.match(r"^run_(\d+)_(\w+)\.vtp$", d.get("file", ""))
+        try:
+            t = float(d.get("timestep"))
+        except (TypeError, ValueError):
+            m = None
+        if not m or m.group(2) not in PARTS:
+            raise ic.BadFile("%s: an entry that dump ice/vtk does not write: %s" % (pvd, ET.tostring(d).decode().strip()))
+        step, parts = by_time.setdefault(t, (int(m.group(1)), {}))
+        parts[m.group(2)] = os.path.join(run, d.get("file"))
+    out = []
+    for t in sorted(by_time):
+        step, parts = by_time[t]
+        if set(parts) != set(PARTS):
+            raise ic.BadFile("%s: the frame at %g lacks %s" % (pvd, t, ", ".join(sorted(set(PARTS) - set(parts)))))
+        out.append(Frame(t, step, parts))
+    return out
 
 
 def read_vtp(path, arrays=()):
@@ -213,10 +250,13 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
     amax = max(float(a[:, 1].max()) if len(a) else 0.0, alpha)   # alpha.txt holds every 100th step
     plateau = float(a[np.argmax(a[:, 1] >= 0.95 * amax), 0]) if amax > 0 and len(a) else 0.0
     L, k2 = (float(v) for v in re.findall(r"^wave: floe length L = (\S+) m, k2 = 2 pi/L = (\S+) 1/m", log, re.M)[-1])
-    steps = frames(run)
-    if not steps:
-        raise Unfinished("%s: no particles_<step>.vtp frames" % run)
-    frag = fragment_table(os.path.join(run, "particles_%d.vtp" % steps[-1]), L)
+    try:
+        last = frames(run)[-1:]
+    except ic.BadFile as e:
+        raise Unfinished(str(e))
+    if not last:
+        raise Unfinished("%s: no frames in run.pvd" % run)
+    frag = fragment_table(last[0].parts["particles"], L)
     ic.write_text(os.path.join(run, "fragments.txt"),
                   "# fragments at tau = %.3f (compute ice/fragments): label atoms length[m]\n" % tau
                   + "".join("%d %d %.4f\n" % row for row in frag))
@@ -316,11 +356,11 @@ def bending(run, data, A2, omega, dt, E=6e9, phi=0.82, slices=32):
     length, atoms = data_spheres(data)
     k2 = 2 * math.pi / length
     eta0 = dict(zip(atoms[:, 0].astype(int), atoms[:, 2] - atoms[:, 2].mean()))
-    steps = frames(run)
+    series = frames(run)
     out = []
-    for step in steps:
+    for f in series:
         r = vtk.vtkXMLPolyDataReader()
-        r.SetFileName(os.path.join(run, "particles_%d.vtp" % step))
+        r.SetFileName(f.parts["particles"])
         r.Update()
         p = r.GetOutput()
         x = vtk_to_numpy(p.GetPoints().GetData())[:, 0]
@@ -328,7 +368,7 @@ def bending(run, data, A2, omega, dt, E=6e9, phi=0.82, slices=32):
         eta = np.array([eta0[i] for i in vtk_to_numpy(pd.GetArray("id")).astype(int)])
         s = vtk_to_numpy(pd.GetArray("sxx_E")) * E
         volume = np.pi * vtk_to_numpy(pd.GetArray("radius")) ** 2 / phi
-        t = (step - steps[0]) * dt
+        t = (f.step - series[0].step) * dt
         edges = np.linspace(0.0, length, slices + 1)
         where = np.minimum(np.digitize(x % length, edges) - 1, slices - 1)
         moment = np.bincount(where, weights=s * volume * eta, minlength=slices) / (length / slices)

@@ -85,8 +85,10 @@ def thermo(text):
     return rows
 
 
-def check(cond, msg):
-    """Assert with a message; the test exits non-zero on the first failure."""
+def check(cond, msg, quiet=False):
+    """Assert with a message; the test exits non-zero on the first failure (quiet: no line when
+    it holds, for checks repeated per file)."""
     if not cond:
         sys.exit("FAIL: " + msg)
-    print("ok: " + msg)
+    if not quiet:
+        print("ok: " + msg)

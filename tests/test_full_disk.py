@@ -1,9 +1,10 @@
 #!/usr/bin/env python3
 """A full disk stops the run with "WRITER: cannot write FILE: No space left on device" and a
 non-zero exit, for every writer the package's decks use, instead of a crash or an exit 0 with
-truncated files (patches/0004, 0005 and 0006, dump ice/bond/vtk, fix ice/breaks).
+truncated files (patches/0004, 0005 and 0006, dump ice/vtk, fix ice/breaks).
 
-The deck is input/examples/plate_tension.in (with 'restart 1000' added), each writer's files in
+The deck is input/examples/plate_tension.in (with 'restart 1000' and the engine's own dumps
+added: dump custom/vtk, dump local, dump custom), each writer's files in
 a folder of their own. A reference run with every folder on the normal disk measures what each
 writer writes. Then, for each writer in turn, its folder is a tmpfs holding about half of that
 (so that the disk fills during the run; as root, mount -t tmpfs), or, where mounting is not
@@ -23,8 +24,8 @@ ENOSPC = os.strerror(28)   # "No space left on device"
 # writer: (deck variable of its folder, the message's start, its files, the second file's name)
 WRITERS = {
     "dump custom/vtk": ("d_particles", "Dump custom/vtk", r"particles_(boundingBox_)?\d+\.vt[pr]", "particles_200.vtp"),
-    "dump ice/bond/vtk": ("d_bonds", "Dump ice/bond/vtk", r"bonds(_\d+_(bonds|breaks)\.vtp|\.pvd)",
-                          "bonds_200_bonds.vtp"),
+    "dump ice/vtk": ("d_frames", "Dump ice/vtk", r"run(_\d{8}_(particles|bonds|breaks|cracks)\.vtp|\.pvd)",
+                     "run_00000000_bonds.vtp"),
     "fix ice/breaks": ("d_breaks", "Fix ice/breaks", r"breaks\.txt", "breaks.txt"),
     "fix print": ("d_print", "Fix print", r"stress_strain\.txt", "stress_strain.txt"),
     "log file": ("d_log", "Log file", r"log\.liggghts", "log.liggghts"),
@@ -37,10 +38,10 @@ ENV = dict(os.environ, OMPI_MCA_pml="ob1", OMPI_MCA_ess_singleton_isolated="1") 
 deck_text = open(os.path.join(lmp.ROOT, "input", "examples", "plate_tension.in")).read()
 for old, new in (("log ${out}/log.liggghts", "log ${d_log}/log.liggghts"),
                  ("${out}/stress_strain.txt", "${d_print}/stress_strain.txt"),
-                 ("${out}/particles_*.vtp", "${d_particles}/particles_*.vtp"),
-                 ("${out}/bonds.pvd", "${d_bonds}/bonds.pvd"),
+                 ("${out}/run.pvd", "${d_frames}/run.pvd"),
                  ("${out}/breaks.txt", "${d_breaks}/breaks.txt"),
                  ("\nrun 3000\n", "\nrestart 1000 ${d_restart}/r.*.restart\n"
+                  "dump vtk all custom/vtk ${dump_every} ${d_particles}/particles_*.vtp id x y z radius\n"
                   "compute bl all ice/bond/local fn sigma\n"
                   "dump local all local ${dump_every} ${d_local}/bonds_*.txt c_bl[1] c_bl[2]\n"
                   "dump text all custom ${dump_every} ${d_text}/atoms.txt id x y\nrun 3000\n")):

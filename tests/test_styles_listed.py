@@ -26,7 +26,7 @@ def section(title):
 EXPECTED = {
     "Compute styles:": {"ice/bonds", "ice/bond/local", "ice/fragments", "ice/contacts"},
     "Fix styles": {"ice/bond/history", "ice/breaks", "ice/2d", "check/timestep/ice", "wave/ice", "ice/contact/energy"},
-    "Dump styles:": {"ice/bond/vtk"},
+    "Dump styles:": {"ice/vtk"},
     "Command styles": {"create_ice_bonds"},
 }
 for title, names in EXPECTED.items():

@@ -30,15 +30,14 @@ def frames(np_, deck="input/wave/wave.in", name="", specimen=spec, dim=2):
     out = os.path.join(OUT, "np%d%s" % (np_, name))
     _, text = lmp.run(deck, {"specimen": specimen, "omega": OMEGA, "A2": A2, "dim": dim,
                              "ramp": 0.05, "tau_end": 1.0, "out": out}, np=np_)
-    steps = sorted(int(f[10:-4]) for f in os.listdir(out) if f.startswith("particles_") and f[10].isdigit())
     res = []
-    for step in steps:
+    for f in wavecases.frames(out):
         r = vtk.vtkXMLPolyDataReader()
-        r.SetFileName(os.path.join(out, "particles_%d.vtp" % step))
+        r.SetFileName(f.parts["particles"])
         r.Update()
         p = vtk_to_numpy(r.GetOutput().GetPoints().GetData())
         ids = vtk_to_numpy(r.GetOutput().GetPointData().GetArray("id")).astype(int)
-        res.append((step, ids, p))
+        res.append((f.step, ids, p))
     return res, lmp.thermo(text)
 
 
