@@ -206,6 +206,43 @@ def read_vtp(path, arrays=()):
     return vtk_to_numpy(p.GetPoints().GetData()), out
 
 
+def read_faces(path):
+    """The cells of a VTK poly data file of equal-sized cells (the crack faces of dump ice/vtk:
+    lines in a layer, octagons in 3D) as an array (cells, corners, 3); raises ic.BadFile as
+    read_vtp does."""
+    import numpy as np
+    import vtk
+    from vtk.util.numpy_support import vtk_to_numpy
+    pts, _ = read_vtp(path)
+    r = vtk.vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    r.Update()
+    p = r.GetOutput()
+    cells = p.GetLines() if p.GetNumberOfLines() else p.GetPolys()
+    if p.GetNumberOfCells() == 0:
+        return np.empty((0, 2, 3))
+    offsets, conn = vtk_to_numpy(cells.GetOffsetsArray()), vtk_to_numpy(cells.GetConnectivityArray())
+    size = set(np.diff(offsets))
+    if len(size) != 1:
+        raise ic.BadFile("%s: cells of different sizes (not the crack faces of dump ice/vtk)" % path)
+    return pts[conn].reshape(len(offsets) - 1, size.pop(), 3)
+
+
+def exaggerate(points, centres, factor, length):
+    """points with their y moved by (factor - 1) w(x): w the floe's mid-line deflection at x,
+    the mean y of the particle centres in 1 m bins along the periodic length, interpolated, less
+    the mean of all (scripts/render-wave and paraview-wave.py: a deflection drawn `factor`
+    times, spheres kept round)."""
+    import numpy as np
+    nb = max(8, int(length))
+    mids = (np.arange(nb) + 0.5) * length / nb
+    k = np.minimum((centres[:, 0] % length / length * nb).astype(int), nb - 1)
+    w = np.bincount(k, weights=centres[:, 1], minlength=nb) / np.maximum(np.bincount(k, minlength=nb), 1)
+    out = np.array(points, dtype=float, copy=True)
+    out[..., 1] += (factor - 1) * (np.interp(out[..., 0] % length, mids, w, period=length) - centres[:, 1].mean())
+    return out
+
+
 def fragment_table(vtp, length):
     """Fragments of a frame (the c_frag label of compute ice/fragments): rows (label, atoms,
     length), largest first. Length: the x-extent of the fragment's centres on the periodic floe

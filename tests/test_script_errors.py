@@ -126,7 +126,7 @@ os.makedirs(W)
 for f in glob.glob(os.path.join(SROOT, "out", "wave", "floe_k0.09_d%s_s%d.data" % (DIAM, SEED))):
     os.remove(f)
 F = {k: os.path.join(W, k) for k in ("empty.txt", "garbage.txt", "short.txt", "trunc.txt", "nan.txt", "ss.txt",
-                                      "afile", "adir", "nothing", "run_none", "run_garbage", "run_nosxx",
+                                      "afile", "adir", "nothing", "run_none", "run_garbage", "run_nosxx", "run_badpvd", "run_nopart",
                                       "root_bad")}
 open(F["empty.txt"], "w").close()
 open(F["garbage.txt"], "w").write("strain stress\nhello world\n")
@@ -137,17 +137,25 @@ open(F["ss.txt"], "w").write("# strain stress alpha tensile shear\n" + curve)
 open(F["trunc.txt"], "w").write(curve + "4e-4 1.2e5 0.2")
 open(F["nan.txt"], "w").write(curve + "4e-4 nan 0.2 20 0\n")
 open(F["afile"], "w").write("a file\n")
-for d in ("adir", "run_none", "run_garbage", "run_nosxx", "root_bad/case2-1_coarse"):
+for d in ("adir", "run_none", "run_garbage", "run_nosxx", "run_badpvd", "run_nopart", "root_bad/case2-1_coarse"):
     os.makedirs(os.path.join(W, d))
-open(os.path.join(F["run_garbage"], "particles_0.vtp"), "w").write("<VTKFile type=\"PolyData\">\nhello\n")
-import vtk   # noqa: E402  a frame without the sxx_E array
+PVD = ('<?xml version="1.0"?>\n<VTKFile type="Collection" version="0.1">\n<Collection>\n%s</Collection>\n</VTKFile>\n')
+PARTS = ("particles", "bonds", "breaks", "cracks")
+ENTRY = '  <DataSet timestep="0" part="%d" name="%s" file="run_00000000_%s.vtp"/>\n'
+import vtk   # noqa: E402  frames of one point without the sxx_E array
 poly, pts = vtk.vtkPolyData(), vtk.vtkPoints()
 pts.InsertNextPoint(0, 0, 0)
 poly.SetPoints(pts)
-w = vtk.vtkXMLPolyDataWriter()
-w.SetFileName(os.path.join(F["run_nosxx"], "particles_0.vtp"))
-w.SetInputData(poly)
-w.Write()
+for d in ("run_garbage", "run_nosxx"):
+    open(os.path.join(F[d], "run.pvd"), "w").write(PVD % "".join(ENTRY % (k, p, p) for k, p in enumerate(PARTS)))
+    for part in PARTS:
+        w = vtk.vtkXMLPolyDataWriter()
+        w.SetFileName(os.path.join(F[d], "run_00000000_%s.vtp" % part))
+        w.SetInputData(poly)
+        w.Write()
+open(os.path.join(F["run_garbage"], "run_00000000_particles.vtp"), "w").write("<VTKFile type=\"PolyData\">\nhello\n")
+open(os.path.join(F["run_badpvd"], "run.pvd"), "w").write("<VTKFile type=\"Collection\"><Collection>")
+open(os.path.join(F["run_nopart"], "run.pvd"), "w").write(PVD % ENTRY % (0, "particles", "particles"))
 open(os.path.join(F["root_bad"], "case2-1_coarse", "result.json"), "w").write('{"case": "2-1", "alpha')
 EXEC_NOT = F["ss.txt"]                                 # a file, not executable
 MP = ["--width", 1, "--height", 1, "-o", os.path.join(W, "p.data")]
@@ -190,12 +198,17 @@ CASES = [
     ("calibration-report", [F["ss.txt"], "--plot", os.path.join(W, "c.png")], 0, "| tension | 0.600 |"),
     ("render-wave", [F["nothing"]], 2, "argument run: no such folder '%s'" % F["nothing"]),
     ("render-wave", [F["afile"]], 2, "argument run: '%s' is a file, expected a folder" % F["afile"]),
-    ("render-wave", [F["run_none"]], 2, "no particles_<step>.vtp in %s" % F["run_none"]),
-    ("render-wave", [F["run_garbage"]], 2, "%s/particles_0.vtp: not a VTK poly data file" % F["run_garbage"]),
-    ("render-wave", [F["run_nosxx"]], 2, "%s/particles_0.vtp: no point array 'sxx_E'" % F["run_nosxx"]),
+    ("render-wave", [F["run_none"]], 2, "no frames: %s has no run.pvd" % F["run_none"]),
+    ("render-wave", [F["run_garbage"]], 2, "%s/run_00000000_particles.vtp: not a VTK poly data file" % F["run_garbage"]),
+    ("render-wave", [F["run_nosxx"]], 2, "%s/run_00000000_particles.vtp: no point array 'sxx_E'" % F["run_nosxx"]),
+    ("render-wave", [F["run_badpvd"]], 2, "%s/run.pvd: not a VTK collection" % F["run_badpvd"]),
+    ("render-wave", [F["run_nopart"]], 2, "%s/run.pvd: the frame at 0 lacks bonds, breaks, cracks" % F["run_nopart"]),
+    ("render-wave", [F["run_nosxx"], "--tau", "0.5"], 2, "--tau: no frame at tau = 0.5 (the run has 0)"),
+    ("render-wave", [F["run_nosxx"], "--tau", "x"], 2, "--tau: 'x' is not a number"),
     ("render-wave", [F["run_nosxx"], "--limit", 0], 2, "argument --limit: must be a number > 0, got '0'"),
     ("render-wave", [F["run_nosxx"], "--exaggerate", "nan"], 2, "argument --exaggerate: must be a number > 0"),
-    ("render-wave", [F["run_nosxx"], "-o", F["adir"]], 2, "argument -o/--output: '%s' is a folder" % F["adir"]),
+    ("render-wave", [F["run_nosxx"], "--zoom", "-1"], 2, "argument --zoom: must be a number > 0"),
+    ("render-wave", [F["run_nosxx"], "--out", F["adir"]], 2, "argument --out/-o: '%s' is a folder" % F["adir"]),
     ("run-wave", ["9-9", "--exe", EXE], 2, "unknown case '9-9' (cases: 1-1"),
     ("run-wave", ["2-1", "--np", 0, "--exe", EXE], 2, "argument --np: must be an integer >= 1, got '0'"),
     ("run-wave", ["2-1", "--tau-end", "nan", "--exe", EXE], 2, "argument --tau-end: must be a number > 0, got 'nan'"),
@@ -241,6 +254,8 @@ CASES = [
     ("bench", ["--exe", F["nothing"]], 2, "argument --exe: '%s' is not an executable file" % F["nothing"]),
     ("paraview-wave.py", [F["nothing"]], 2, "argument run: no such folder '%s'" % F["nothing"]),
     ("paraview-wave.py", [F["run_nosxx"], "--width", 10], 2, "argument --width: must be an integer >= 100"),
+    ("paraview-wave.py", [F["run_none"]], 2, "no frames: %s has no run.pvd" % F["run_none"]),
+    ("paraview-wave.py", [F["run_nosxx"]], 2, "needs ParaView's Python: run it with pvpython"),
 ]
 for name, args, status, text in CASES:
     rc, out = script(name, *args, timeout=30)
@@ -365,7 +380,7 @@ else:
     for name, args, target in (
             ("make-packing", ["--width", 1, "--height", 1, "-o", "FULL/p.data"], "FULL/p.data"),
             ("calibration-report", [F["ss.txt"], "--plot", "FULL/c.png"], "FULL/c.png"),
-            ("render-wave", [RUN["2-7"], "--frames", "last", "-o", "FULL/r.png"], "FULL/r.png"),
+            ("render-wave", [RUN["2-7"], "--tau", "last", "--out", "FULL/r.png"], "FULL/r.png"),
             ("plot-wave-table", ["--coarse", "--root", R, "--out", "FULL/plots"], "FULL/plots/fig6.png")):
         args = [a.replace("FULL", FULL) if isinstance(a, str) else a for a in args]
         rc, out = script(name, *args)
