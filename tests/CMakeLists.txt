@@ -9,7 +9,9 @@ endif()
 add_executable(test_ice_bond_kernel unit/test_ice_bond_kernel.cpp)
 target_include_directories(test_ice_bond_kernel PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(test_ice_bond_kernel PRIVATE GTest::gtest_main Eigen3::Eigen)
-target_compile_options(test_ice_bond_kernel PRIVATE -fno-math-errno -ffp-contract=off)   # as the package
+# as the package (-Wno-psabi: GCC's note that the ABI of 32-byte vector arguments changed in
+# GCC 4.6, harmless here: the SIMD batches never cross a library boundary)
+target_compile_options(test_ice_bond_kernel PRIVATE -fno-math-errno -ffp-contract=off -Wno-psabi)
 gtest_discover_tests(test_ice_bond_kernel)
 
 add_executable(test_ice_wave_dispersion unit/test_ice_wave_dispersion.cpp)
