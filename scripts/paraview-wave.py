@@ -10,8 +10,9 @@ which libvtk9-dev pulls in, so use a machine or chroot without the build's packa
                [--exaggerate 1] [--limit 2e-4] [--width 2400] [--zoom 6]
   writes DIR/paraview_tau<T>.png and DIR/paraview_tau<T>_zoom.png (DIR: RUN_DIR by default).
   Debian's ParaView is built for X: without a display pvpython crashes, hence xvfb-run.
-GUI, the same picture as a live pipeline (time = tau, all frames):
+GUI, the same picture as a live pipeline (time = tau, all frames), from the repository root:
   ICE_RUN=RUN_DIR paraview --script=scripts/paraview-wave.py
+  (ICE_PICTURE=FILE.png also saves the GUI's first view as a picture.)
 A run.pvd or frame that ParaView cannot read stops with a line naming it (exit 2), a picture
 that cannot be written with 'cannot write FILE: why' (exit 1); bad arguments exit 2.
 
@@ -25,7 +26,9 @@ import os
 import sys
 import tempfile
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))   # pvpython: find icecli beside it
+# pvpython: find icecli and wavecases beside it; paraview --script runs it without __file__,
+# from the repository root
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)) if "__file__" in globals() else os.path.abspath("scripts"))
 import icecli as ic   # noqa: E402
 
 PARTS = ("particles", "bonds", "breaks", "cracks")   # the blocks of run.pvd (dump ice/vtk)
@@ -200,7 +203,7 @@ def main():
         from paraview import simple as pv
     except ImportError:
         ic.fail("needs ParaView's Python: run it with pvpython (Debian package paraview)", 2)
-    messages = Messages()
+    messages = None if gui else Messages()   # the GUI shows its own Output Messages window
     view = pv.GetActiveViewOrCreate("RenderView") if gui else pv.CreateRenderView()
     view.OrientationAxesVisibility = 0
     try:
@@ -210,15 +213,16 @@ def main():
     view.Background = [1, 1, 1]
     reader, particles, L = pipeline(pv, a.run, view, a.exaggerate, a.limit)
     times = timesteps(reader)
-    for t in times:   # every frame read before any picture: a bad one stops first
+    for t in times if messages else []:   # batch: every frame read first, a bad one stops
         reader.UpdatePipeline(t)
         messages.check(os.path.join(a.run, "run.pvd") + " at tau = %g" % t)
     if gui:
-        pv.GetAnimationScene().UpdateAnimationUsingDataTimeSteps()
-        pv.GetAnimationScene().AnimationTime = times[-1]
+        view.ViewTime = times[-1]   # the GUI's time bar lists the frames; the last shown first
         x0, x1, y0, y1 = reader.GetDataInformation().GetBounds()[:4]
         frame_camera(view, (x0, x1, y0, y1), 1600, 400)
         pv.Render(view)
+        if os.environ.get("ICE_PICTURE"):   # the GUI's view as a picture too (a check without a screen)
+            pv.SaveScreenshot(os.environ["ICE_PICTURE"], view, ImageResolution=[1600, 400], FontScaling="Do not scale fonts")
         return
     from paraview import servermanager
     from vtkmodules.numpy_interface import dataset_adapter as dsa

@@ -606,7 +606,7 @@ double BondIce::lane_power(int l, int a, int b) const
   return p;
 }
 
-// The break of the bond in lane l, for fix ice/breaks and dump ice/bond/vtk.
+// The break of the bond in lane l, for fix ice/breaks and dump ice/vtk.
 void BondIce::log_event(int l)
 {
   const Batch &B = *batch_;
