@@ -13,7 +13,9 @@ wave   input/wave/wave.in on a 5.2 m floe that breaks (A2 = 5 mm at k2 = 1.2 1/m
        cannot parse an appended one with a current libexpat), the frames' step numbers are
        zero-padded so that names sort in time order, run.pvd gives every part of a frame the
        same time, tau = 2 t / (2 pi / omega) from the frame's step, and every break marker lies
-       within 1.5 radii of a particle centre of its frame."""
+       within 1.5 radii of a particle centre of its frame.
+3D     the same deck on a slab three diameters wide (-var dim 3) that breaks: every crack face is
+       an octagon of the bond's radius centred on its break, normal to the break's axis."""
 import glob
 import math
 import os
@@ -144,3 +146,21 @@ for f in series:
 lmp.check(broke > 0 and worst < 1.5, "%d breaks; every marker within %.2f radii (< 1.5) of a particle centre of its frame"
           % (broke, worst))
 os.unlink(messages)
+
+# ---- 3D slab: crack faces are octagons ------------------------------------------------------
+slab = lmp.make_packing(os.path.join(OUT, "slab.data"), 2 * math.pi / K2, 1.0, 4, layers=3)
+wave3 = os.path.join(OUT, "wave3d")
+_, text = lmp.run("input/wave/wave.in", {"specimen": slab, "omega": OMEGA, "A2": 0.005, "ramp": 0.05, "dim": 3,
+                                          "tau_end": 0.5, "out": wave3}, np=2)
+f = wavecases.frames(wave3)[-1]
+breaks, cracks = read(f.parts["breaks"]), read(f.parts["cracks"])
+q = vtk_to_numpy(breaks.GetPoints().GetData())
+direction, = arrays(breaks.GetPointData(), "direction")
+faces = wavecases.read_faces(f.parts["cracks"])
+spoke = faces - q[:, None, :]
+radius = np.linalg.norm(spoke, axis=2)
+lmp.check(len(q) > 0 and cracks.GetNumberOfPolys() == len(q) and faces.shape[1] == 8 and
+          np.allclose(radius, radius[:, :1]) and np.abs((spoke * direction[:, None, :]).sum(axis=2)).max() < 1e-9 and
+          np.allclose(faces.mean(axis=1), q) and (radius[:, 0] > 0.03).all() and (radius[:, 0] < 0.07).all(),
+          "3D slab: %d crack faces, octagons of the bond's radius (%.3f-%.3f m) centred on the break, normal to "
+          "its axis" % (len(q), radius.min(), radius.max()))
