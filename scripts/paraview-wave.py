@@ -21,7 +21,6 @@ w the floe's mid-line deflection), never by stretching: spheres stay round; 1 = 
 """
 import builtins   # pvpython puts paraview.simple's names (max, min, ...) into __main__
 import errno
-import json
 import os
 import sys
 import tempfile
@@ -30,6 +29,7 @@ import tempfile
 # from the repository root
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)) if "__file__" in globals() else os.path.abspath("scripts"))
 import icecli as ic   # noqa: E402
+import wavecases as wc   # noqa: E402
 
 PARTS = ("particles", "bonds", "breaks", "cracks")   # the blocks of run.pvd (dump ice/vtk)
 EXAGGERATE = """
@@ -73,33 +73,6 @@ def timesteps(reader):
     """The reader's times as a list (ParaView gives a property, or one number for one frame)."""
     tv = reader.TimestepValues
     return [float(v) for v in tv] if hasattr(tv, "__len__") else [float(tv)]
-
-
-def pick(times, spec):
-    if spec == "all":
-        return list(times)
-    if spec == "last":
-        return list(times[-1:])
-    out = []
-    for word in spec.split(","):
-        try:
-            t = float(word)
-        except ValueError:
-            ic.fail("--tau: '%s' is not a number (give all, last or a list such as 0.5,1,1.5)" % word, 2)
-        near = builtins.min(times, key=lambda v: abs(v - t))
-        if abs(near - t) > 1e-3:
-            ic.fail("--tau: no frame at tau = %g (the run has %s)" % (t, ", ".join("%g" % round(v, 4) for v in times)), 2)
-        out.append(near)
-    return out
-
-
-def title(run):
-    try:
-        r = json.load(open(os.path.join(run, "result.json")))
-        return ("Case %s: incident wave period %.3g s, A1 = %.3g m; transmitted A2 = %.3g m, k2 = %.3g 1/m; "
-                "%d spheres (D = %.3g m)" % (r["case"], r["period"], r["A1"], r["A2"], r["k2"], r["atoms"], r["D"]))
-    except (OSError, ValueError, KeyError):
-        return os.path.basename(os.path.normpath(run))
 
 
 def pipeline(pv, run, view, factor, limit):
@@ -157,7 +130,7 @@ def pipeline(pv, run, view, factor, limit):
     s.WindowLocation = "Upper Left Corner"
     s.Color = [0, 0, 0]
     s.FontSize = 22
-    head = pv.Text(Text=title(run) + "\n" + ("true aspect" if factor == 1 else
+    head = pv.Text(Text=wc.case_title(run) + "\n" + ("true aspect" if factor == 1 else
                                             "vertical deflection drawn x%g (positions, not shapes)" % factor))
     h = pv.Show(head, view)
     h.WindowLocation = "Upper Center"
@@ -226,7 +199,11 @@ def main():
         return
     from paraview import servermanager
     from vtkmodules.numpy_interface import dataset_adapter as dsa
-    for t in pick(times, a.tau):
+    try:
+        chosen = wc.pick_times(times, a.tau)
+    except ValueError as e:
+        ap.error("argument --tau: %s" % e)
+    for t in chosen:
         view.ViewTime = t
         particles.UpdatePipeline(t)
         x0, x1, y0, y1 = particles.GetDataInformation().GetBounds()[:4]

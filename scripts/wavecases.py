@@ -183,6 +183,38 @@ def frames(run):
     return out
 
 
+def pick_times(times, spec):
+    """The times named by a --tau argument: 'all', 'last' or a comma-separated list of tau
+    values, each matched to a frame within 1e-3; raises ValueError saying what is wrong."""
+    if spec == "all":
+        return list(times)
+    if spec == "last":
+        return list(times[-1:])
+    out = []
+    for word in spec.split(","):
+        try:
+            t = float(word)
+        except ValueError:
+            raise ValueError("'%s' is not a number (give all, last or a list such as 0.5,1,1.5)" % word)
+        near = min(times, key=lambda v: abs(v - t))
+        if abs(near - t) > 1e-3:
+            raise ValueError("no frame at tau = %g (the run has %s)" % (t, ", ".join("%g" % round(v, 4) for v in times)))
+        out.append(near)
+    return out
+
+
+def case_title(run):
+    """A figure's title from RUN/result.json: the case, the incident and transmitted waves, the
+    spheres; the folder's name when it has no complete result."""
+    try:
+        r = json.load(open(os.path.join(run, "result.json")))
+        return ("Case %s: incident wave period %.3g s, A1 = %.3g m; transmitted A2 = %.3g m, k2 = %.3g 1/m; "
+                "floe %.1f m x 1 m, %d spheres (D = %.3g m)" % (r["case"], r["period"], r["A1"], r["A2"], r["k2"],
+                                                               r["L"], r["atoms"], r["D"]))
+    except (OSError, ValueError, KeyError, TypeError):
+        return os.path.basename(os.path.normpath(run))
+
+
 def read_vtp(path, arrays=()):
     """A VTK poly data file's points (N x 3) and the named point arrays, as numpy arrays; raises
     ic.BadFile if it is missing, not VTK XML poly data, or lacks an array."""
