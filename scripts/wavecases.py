@@ -138,10 +138,49 @@ def launcher(np_):
     return prefix, dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
-def run_dir(case, size, transmission="seed", root=None, dt_factor=1.0):
-    """Where a case's run goes: ROOT/out/wave (or root)/case<case>_<size>[_computed][_dt<f>]."""
-    return os.path.join(root or os.path.join(ROOT, "out", "wave"), "case%s_%s%s%s" % (
-        case, size, "_computed" if transmission == "computed" else "", "_dt%g" % dt_factor if dt_factor != 1 else ""))
+def run_dir(case, size, transmission="seed", root=None, dt_factor=1.0, seed=1):
+    """Where a case's run goes: ROOT/out/wave (or root)/case<case>_<size>[_computed][_dt<f>][_s<seed>]
+    (no _s for the packing of seed 1)."""
+    return os.path.join(root or os.path.join(ROOT, "out", "wave"), "case%s_%s%s%s%s" % (
+        case, size, "_computed" if transmission == "computed" else "", "_dt%g" % dt_factor if dt_factor != 1 else "",
+        "_s%d" % seed if seed != 1 else ""))
+
+
+# the results whose spread over packings run-wave --seeds and run-table --seeds report
+ENSEMBLE_KEYS = ("alpha_max", "l_seed", "fragments", "fragments_multi", "fragment_length_median_multi",
+                 "largest_fragment_length", "tau_95")
+
+
+def ensemble(results, keys=ENSEMBLE_KEYS):
+    """The spread of results (result.json dicts of one case on several packings): per key the
+    values, their mean, sample standard deviation (n - 1; 0 for one value) and the 90 % confidence
+    interval of the mean (Student's t, n - 1 degrees of freedom; the mean itself for one value).
+    A value None (l_seed of a run in which no bond broke) is left out and counted in 'none'."""
+    from scipy import stats
+    out = {"n": len(results), "seeds": [r.get("seed", 1) for r in results]}
+    for k in keys:
+        v = np.array([r[k] for r in results if r.get(k) is not None], dtype=float)
+        e = {"values": v.tolist(), "none": len(results) - len(v)}
+        if len(v):
+            mean = float(v.mean())
+            sd = float(v.std(ddof=1)) if len(v) > 1 else 0.0
+            half = float(stats.t.ppf(0.95, len(v) - 1) * sd / math.sqrt(len(v))) if len(v) > 1 else 0.0
+            e.update(mean=mean, sd=sd, ci90=[mean - half, mean + half])
+        else:
+            e.update(mean=None, sd=None, ci90=None)
+        out[k] = e
+    return out
+
+
+def ensemble_path(case, size, transmission, root, seeds):
+    """Where run-wave --seeds and run-table --seeds put a case's ensemble (JSON)."""
+    return run_dir(case, size, transmission, root) + "_seeds%d-%d.json" % (seeds[0], seeds[-1])
+
+
+def spread(e, key, fmt="%.4f"):
+    """'mean +- sd (n)' of one key of an ensemble, '-' when no run has a value."""
+    x = e[key]
+    return "-" if x["mean"] is None else (fmt + " +- " + fmt + " (%d)") % (x["mean"], x["sd"], len(x["values"]))
 
 
 class Frame:
