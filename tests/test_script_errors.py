@@ -230,7 +230,7 @@ CASES = [
     ("run-table", ["--tau-end", -1] + RT, 2, "argument --tau-end: must be a number > 0, got '-1'"),
     ("run-table", ["--every", 0] + RT, 2, "argument --every: must be a number > 0, got '0'"),
     ("run-table", ["--seeds", 0] + RT, 2, "argument --seeds: must be an integer >= 1, got '0'"),
-    ("run-wave", ["2-1", "--seeds", "x"], 2, "argument --seeds: must be an integer >= 1, got 'x'"),
+    ("run-wave", ["2-1", "--seeds", "x"], 2, "argument --seeds: expected an integer >= 1, got 'x'"),
     ("plot-wave-table", ["--seeds", 0], 2, "argument --seeds: must be an integer >= 1, got '0'"),
     ("run-table", ["--root", F["afile"]], 2, "argument --root: '%s' is a file, expected a folder" % F["afile"]),
     ("plot-wave-table", ["--root", F["nothing"]], 2, "no finished runs in %s/case*_fine" % F["nothing"]),
