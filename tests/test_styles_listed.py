@@ -25,7 +25,8 @@ def section(title):
 
 EXPECTED = {
     "Compute styles:": {"ice/bonds", "ice/bond/local", "ice/fragments", "ice/contacts"},
-    "Fix styles": {"ice/bond/history", "ice/breaks", "ice/2d", "check/timestep/ice", "wave/ice", "ice/contact/energy"},
+    "Fix styles": {"ice/bond/history", "ice/breaks", "ice/2d", "check/timestep/ice", "wave/ice", "ice/contact/energy",
+                   "ice/servo"},
     "Dump styles:": {"ice/vtk"},
     "Command styles": {"create_ice_bonds"},
 }

@@ -1,0 +1,136 @@
+/* LIGGGHTS-ICE: fix ice/servo (see fix_ice_servo.h).
+
+   fix ID group ice/servo x sigma_target tau K [thickness D]
+
+   Each step, sigma_xx = -W_xx / (lx ly D) (tension positive): W_xx the virial of every pair and
+   bond force (compute pressure ... virial times the box volume), lx ly the box (y shrink-wrapped
+   to the specimen), D the layer thickness (default the box's z length). The box width then
+   changes at the rate
+       d(lx)/dt / lx = -(sigma_xx - sigma_target) / (K tau),
+   i.e. a lateral stress relaxes to its target in about tau when the specimen's lateral
+   stiffness is K; the atoms of the group are dilated with the box about its centre (affinely, as
+   fix deform remap x does). The fix's global vector: [1] sigma_xx [Pa], [2] lx [m],
+   [3] lx / lx0 - 1 (the lateral strain since the fix was defined). */
+
+#include "fix_ice_servo.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include "atom.h"
+#include "compute.h"
+#include "domain.h"
+#include "error.h"
+#include "ice_args.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+const char *const CMD = "fix ice/servo";
+}
+
+FixIceServo::FixIceServo(LAMMPS *lmp, int narg, char **arg) :
+  Fix(lmp, narg, arg), thickness(0.0), sigma(0.0), id_temp(NULL), id_press(NULL), pressure(NULL)
+{
+  if (narg < 7)
+    error->all(FLERR, "Illegal fix ice/servo command: expected 'fix ID group ice/servo x sigma_target tau K "
+               "[thickness D]'");
+  if (strcmp(arg[3], "x") != 0)
+    error->all(FLERR, ("Illegal fix ice/servo command: the servo acts on 'x' (the periodic width of the "
+                       "calibration specimen), got '" + std::string(arg[3]) + "'").c_str());
+  target = ice_number(error, CMD, "sigma_target", arg[4]);
+  tau = ice_number(error, CMD, "tau", arg[5]);
+  modulus = ice_number(error, CMD, "K", arg[6]);
+  if (tau <= 0.0 || modulus <= 0.0) error->all(FLERR, "Illegal fix ice/servo command: tau and K must be > 0");
+  for (int iarg = 7; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "thickness") != 0) ice_unknown_keyword(error, CMD, arg[iarg], "thickness");
+    ice_need_value(error, CMD, iarg, narg, arg);
+    thickness = ice_number(error, CMD, "thickness", arg[iarg + 1]);
+    if (thickness <= 0.0) error->all(FLERR, "Illegal fix ice/servo command: 'thickness' must be > 0");
+  }
+  if (!domain->xperiodic) error->all(FLERR, "Fix ice/servo needs a periodic x boundary (boundary p ...)");
+  box_change_size = 1;
+  vector_flag = 1;
+  size_vector = 3;
+  global_freq = 1;
+  extvector = 0;
+  width0 = domain->xprd;
+
+  // the virial: compute pressure (pair, bond and fix virial; the temperature it needs is unused)
+  const std::string t = std::string(id) + "_temp", p = std::string(id) + "_press";
+  id_temp = new char[t.size() + 1];
+  strcpy(id_temp, t.c_str());
+  id_press = new char[p.size() + 1];
+  strcpy(id_press, p.c_str());
+  char all[] = "all", temp[] = "temp", press[] = "pressure", virial[] = "virial";
+  char *targ[3] = {id_temp, all, temp};
+  modify->add_compute(3, targ);
+  char *parg[5] = {id_press, all, press, id_temp, virial};
+  modify->add_compute(5, parg);
+}
+
+FixIceServo::~FixIceServo()
+{
+  modify->delete_compute(id_press);
+  modify->delete_compute(id_temp);
+  delete[] id_press;
+  delete[] id_temp;
+}
+
+int FixIceServo::setmask()
+{
+  return END_OF_STEP;
+}
+
+void FixIceServo::init()
+{
+  const int icompute = modify->find_compute(id_press);
+  if (icompute < 0) error->all(FLERR, "Fix ice/servo: its compute pressure is gone (uncompute?)");
+  pressure = modify->compute[icompute];
+}
+
+void FixIceServo::setup(int)
+{
+  sigma = sigma_xx();
+  pressure->addstep(update->ntimestep + 1);
+}
+
+void FixIceServo::end_of_step()
+{
+  sigma = sigma_xx();
+  dilate(1.0 - update->dt * (sigma - target) / (modulus * tau));
+  pressure->addstep(update->ntimestep + 1);
+}
+
+// sigma_xx of the specimen, tension positive: -W_xx / (lx ly D)
+double FixIceServo::sigma_xx()
+{
+  if (pressure->invoked_vector != update->ntimestep) pressure->compute_vector();
+  const double D = thickness > 0.0 ? thickness : domain->zprd;
+  return -pressure->vector[0] * domain->zprd / D;   // P_xx = W_xx / (lx ly lz)
+}
+
+// the box width times factor, the group's x dilated about the box centre
+void FixIceServo::dilate(double factor)
+{
+  double **x = atom->x;
+  const int *mask = atom->mask, nlocal = atom->nlocal;
+  const double centre = 0.5 * (domain->boxlo[0] + domain->boxhi[0]);
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) x[i][0] = centre + factor * (x[i][0] - centre);
+  const double half = 0.5 * factor * domain->xprd;
+  domain->boxlo[0] = centre - half;
+  domain->boxhi[0] = centre + half;
+  domain->set_global_box();
+  domain->set_local_box();
+}
+
+double FixIceServo::compute_vector(int n)
+{
+  if (n == 0) return sigma;
+  if (n == 1) return domain->xprd;
+  return domain->xprd / width0 - 1.0;
+}
