@@ -14,6 +14,7 @@
 #include "error.h"
 #include "fix_ice_bond_history.h"
 #include "fix_ice_contact_energy.h"
+#include "fix_property_atom.h"
 #include "ice_args.h"
 #include "force.h"
 #include "memory.h"
@@ -256,6 +257,7 @@ BondIce::BondIce(LAMMPS *lmp) :
   seed_(12345), hist_(NULL),
   log_events_(false), batch_(new Batch()), records_at_(NULL)
 {
+  scale_fix_[0] = scale_fix_[1] = NULL;
   writedata = 0;   // coefficients come from the deck: a data file with 'Bond Coeffs' would need
                    // bond_style before read_data
 }
@@ -277,7 +279,8 @@ void BondIce::allocate()
   weibull_.assign(n + 1, 0.0);
 }
 
-/* bond_style ice [moments seed|potyondy] [quasi2d yes|no] [breakage yes|no] [seed N] */
+/* bond_style ice [moments seed|potyondy] [quasi2d yes|no] [breakage yes|no] [seed N]
+                 [stiffness_scale NAME|none] [strength_scale NAME|none] */
 void BondIce::settings(int narg, char **arg)
 {
   for (int iarg = 0; iarg < narg; iarg += 2) {
@@ -300,8 +303,11 @@ void BondIce::settings(int narg, char **arg)
     } else if (strcmp(key, "seed") == 0) {
       seed_ = ice_integer(error, "bond_style ice", "seed", val);
       if (seed_ <= 0) error->all(FLERR, "Illegal bond_style ice command: 'seed' must be a positive integer");
+    } else if (strcmp(key, "stiffness_scale") == 0 || strcmp(key, "strength_scale") == 0) {
+      scale_name_[key[1] == 't' && key[2] == 'r' ? 1 : 0] = strcmp(val, "none") == 0 ? "" : val;
     } else {
-      ice_unknown_keyword(error, "bond_style ice", key, "moments, quasi2d, breakage, seed");
+      ice_unknown_keyword(error, "bond_style ice", key,
+                          "moments, quasi2d, breakage, seed, stiffness_scale, strength_scale");
     }
   }
 }
@@ -415,6 +421,25 @@ void BondIce::init_style()
   if (quasi2d_ && update->whichflag && !plane_groupbits_)   // checked for runs
     error->all(FLERR, "Bond style ice quasi2d yes leaves out the twisting moment: it needs "
                "'fix ID all ice/2d' to keep the layer in the x-y plane");
+  for (int k = 0; k < 2; k++) {   // the per-atom factors (fix property/atom scalars, with ghosts)
+    scale_fix_[k] = NULL;
+    if (scale_name_[k].empty()) continue;
+    const char *key = k ? "strength_scale" : "stiffness_scale";
+    Fix *f = modify->find_fix_property(scale_name_[k].c_str(), "property/atom", "scalar", 0, 0, "bond_style ice", false);
+    if (!f) {
+      const std::string msg = std::string("Bond style ice: ") + key + " '" + scale_name_[k] + "' is no per-atom scalar: "
+                              "define it first, e.g. 'fix " + scale_name_[k] + " all property/atom " + scale_name_[k] +
+                              " scalar yes yes no 1.0' (ghost values on), then 'set ... property/atom " +
+                              scale_name_[k] + " VALUE'";
+      error->all(FLERR, msg.c_str());
+    }
+    if (!f->comm_forward) {
+      const std::string msg = std::string("Bond style ice: the fix property/atom of ") + key + " '" + scale_name_[k] +
+                              "' does not send its values to ghost atoms: give it 'yes' as its comm_ghost value";
+      error->all(FLERR, msg.c_str());
+    }
+    scale_fix_[k] = static_cast<FixPropertyAtom *>(f);
+  }
   hist_ = NULL;  // the fix may have been re-created (e.g. by read_restart)
   FixIceBondHistory *h = history();
   // bonds read from a data file count as created
@@ -485,14 +510,33 @@ void BondIce::gather(int first, int nlanes)
 {
   Batch &B = *batch_;
   B.pairs = hist_->pair(first);
-  if (atom->nbondtypes == 1) return;   // the batch takes the one type's coefficients
+  if (atom->nbondtypes == 1 && !scaled()) return;   // the batch takes the one type's coefficients
   for (int l = 0; l < nlanes; l++) {
-    const Coeffs &c = coeffs_[neighbor->bondlist[first + l][2]];
+    const Coeffs c = bond_coeffs(first + l);
     B.coef[0][l] = c.kn;
     B.coef[1][l] = c.ks;
     B.coef[2][l] = c.sigma_max;
     B.coef[3][l] = c.tau_max;
   }
+}
+
+// Bond n's coefficients: its type's, scaled by the mean of its atoms' factors.
+Coeffs BondIce::bond_coeffs(int n) const
+{
+  Coeffs c = coeffs_[neighbor->bondlist[n][2]];
+  if (!scaled()) return c;
+  const int a = neighbor->bondlist[n][0], b = neighbor->bondlist[n][1];
+  if (scale_fix_[0]) {
+    const double *s = scale_fix_[0]->vector_atom, f = 0.5 * (s[a] + s[b]);
+    c.kn *= f;
+    c.ks *= f;
+  }
+  if (scale_fix_[1]) {
+    const double *s = scale_fix_[1]->vector_atom, f = 0.5 * (s[a] + s[b]);
+    c.sigma_max *= f;
+    c.tau_max *= f;
+  }
+  return c;
 }
 
 // At the start of a run: new bonds get their strength factors, and with quasi2d every bond
@@ -533,7 +577,9 @@ void BondIce::compute_bonds()
   broken_.clear();
   nbroken_mode_[TENSILE] = nbroken_mode_[SHEAR] = 0;
   released_ = 0.0;
-  const Coeffs *uniform = atom->nbondtypes == 1 ? &coeffs_[1] : NULL;
+  const Coeffs *uniform = atom->nbondtypes == 1 && !scaled() ? &coeffs_[1] : NULL;
+  for (int k = 0; k < 2; k++)   // the ghosts' factors as their owners have them now
+    if (scale_fix_[k]) scale_fix_[k]->do_forward_comm();
 
   Batch &B = *batch_;
   double *rows = hist_->rows();
@@ -587,7 +633,7 @@ double BondIce::lane_energy(int n, int l) const
 {
   const Batch &B = *batch_;
   const History h = row_history(n);
-  return IceBond::energy(coeffs_[neighbor->bondlist[n][2]], pairing_,
+  return IceBond::energy(bond_coeffs(n), pairing_,
                          Section(atom->radius[hist_->pair(n)[0]], atom->radius[hist_->pair(n)[1]]), B.res[FN][l], h);
 }
 
@@ -644,8 +690,9 @@ void BondIce::bond_values(int n, IceBondValues &out)
   p.rj = atom->radius[b];
   History h = row_history(n);
   const int type = neighbor->bondlist[n][2];
+  const Coeffs c = bond_coeffs(n);
   Result r;
-  step<false>(coeffs_[type], pairing_, p, 0.0, h, r);   // no increment: the state now
+  step<false>(c, pairing_, p, 0.0, h, r);   // no increment: the state now
   out.tag_i = atom->tag[a];
   out.tag_j = atom->tag[b];
   out.type = type;
@@ -660,6 +707,8 @@ void BondIce::bond_values(int n, IceBondValues &out)
   out.mb = h.mb.norm();
   out.mt = h.mt;
   stresses(Section(p.ri, p.rj), r.fn, h, out.sigma, out.tau);
+  const double w = h.strength > 0.0 ? h.strength : 1.0;   // 0: before the run gave the bond its factor
+  out.strength_used = std::max(out.sigma / (c.sigma_max * w), out.tau / (c.tau_max * w));
 }
 
 // Take this step's broken bonds out of the atoms' bond lists, their history slots and the
@@ -723,6 +772,11 @@ void BondIce::write_restart(FILE *fp)
     double c[5] = {coeffs_[i].kn, coeffs_[i].ks, coeffs_[i].sigma_max, coeffs_[i].tau_max, weibull_[i]};
     fwrite(c, sizeof(double), 5, fp);
   }
+  for (int k = 0; k < 2; k++) {   // the names of the per-atom scale factors ("" for none)
+    const int len = scale_name_[k].size();
+    fwrite(&len, sizeof(int), 1, fp);
+    fwrite(scale_name_[k].data(), 1, len, fp);
+  }
 }
 
 void BondIce::read_restart(FILE *fp)
@@ -735,6 +789,16 @@ void BondIce::read_restart(FILE *fp)
     if (fread(settings, sizeof(int), 4, fp) != 4 ||
         fread(&c[5], sizeof(double), 5 * n, fp) != (size_t) 5 * n)
       error->one(FLERR, "Bond style ice: restart file is truncated");
+  }
+  char names[2][256];
+  for (int k = 0; k < 2; k++) {
+    int len = 0;
+    if (comm->me == 0 && (fread(&len, sizeof(int), 1, fp) != 1 || len < 0 || len > 255 ||
+                          fread(names[k], 1, len, fp) != (size_t) len))
+      error->one(FLERR, "Bond style ice: restart file is truncated (or of a version without the scale factors)");
+    names[k][comm->me == 0 ? len : 0] = '\0';
+    MPI_Bcast(names[k], 256, MPI_CHAR, 0, world);
+    scale_name_[k] = names[k];
   }
   MPI_Bcast(settings, 4, MPI_INT, 0, world);
   MPI_Bcast(&c[0], 5 * (n + 1), MPI_DOUBLE, 0, world);

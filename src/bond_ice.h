@@ -11,6 +11,7 @@ BondStyle(ice,BondIce)
 #ifndef LMP_BOND_ICE_H
 #define LMP_BOND_ICE_H
 
+#include <string>
 #include <vector>
 #include "bond.h"
 #include "ice_bond_kernel.h"
@@ -37,6 +38,7 @@ struct IceBondValues {
   double length, strain; // current length, (length - r0)/r0
   double fn, fs, mb, mt; // F_b^n (compression positive), |F_b^s|, |M_b^s|, M_b^n
   double sigma, tau;     // Eqs. 9-10
+  double strength_used;  // max(sigma / sigma_max, tau / tau_max) with the bond's own strengths
 };
 
 class BondIce : public Bond {
@@ -65,6 +67,10 @@ class BondIce : public Bond {
   // after it, and the atoms still have the velocities that moved them.
   void tally_contacts_with(class FixIceContactEnergy *fix) { contact_ledger_ = fix; }
   const IceBond::Coeffs &coeffs(int type) const { return coeffs_[type]; }
+  // bond n's coefficients: its type's, times the mean of its atoms' stiffness_scale (kn, ks)
+  // and strength_scale (sigma_max, tau_max) factors where bond_style ice has them
+  IceBond::Coeffs bond_coeffs(int n) const;
+  bool scaled() const { return scale_fix_[0] || scale_fix_[1]; }
   int pairing() const { return pairing_; }
   double strength_factor(int type, int tag_lo, int tag_hi) const;
 
@@ -75,6 +81,8 @@ class BondIce : public Bond {
   class FixIceContactEnergy *contact_ledger_;
   bool breakable_;       // evaluate Eqs. 9-10 and break bonds
   int seed_;             // for per-bond random strengths
+  std::string scale_name_[2];          // fix property/atom scalars: stiffness, strength factors
+  class FixPropertyAtom *scale_fix_[2];   // found in init_style; NULL: no such factor
   std::vector<IceBond::Coeffs> coeffs_;
   std::vector<double> weibull_;   // Weibull modulus per type; 0 = every bond at full strength
   class FixIceBondHistory *hist_;

@@ -383,9 +383,7 @@ vtkSmartPointer<vtkPolyData> DumpIceVTK::bond_lines(const std::vector<IceBondVal
     pts->SetPoint(2 * c + 1, b.xj);
     id1->SetValue(c, b.tag_i);
     id2->SetValue(c, b.tag_j);
-    const IceBond::Coeffs &k = bond->coeffs(b.type);
-    const double used = std::max(b.sigma / k.sigma_max, b.tau / k.tau_max);
-    const double val[8] = {b.strain, b.fn, b.fs, b.mb, b.mt, b.sigma, b.tau, used};
+    const double val[8] = {b.strain, b.fn, b.fs, b.mb, b.mt, b.sigma, b.tau, b.strength_used};
     for (int j = 0; j < 8; j++) arr[j]->SetValue(c, val[j]);
   }
   vtkSmartPointer<vtkPolyData> poly = vtkSmartPointer<vtkPolyData>::New();

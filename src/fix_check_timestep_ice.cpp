@@ -250,7 +250,7 @@ void FixCheckTimestepIce::apply_stiffness()
   for (int n = 0; n < neighbor->nbondlist; n++) {
     int a = bondlist[n][0], b = bondlist[n][1];
     if (tag[a] > tag[b]) std::swap(a, b);
-    add_response(bond->coeffs(bondlist[n][2]), a, b, 0.0, 0.0, true);
+    add_response(bond->bond_coeffs(n), a, b, 0.0, 0.0, true);
   }
   // the contact springs of every touching pair, bonded or not, from the pair style's list
   // (contacts that have not closed yet: estimate_unbonded(); with newton_pair off a pair with a

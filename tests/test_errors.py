@@ -23,8 +23,11 @@ run 1
 CASES = [
     # (line to replace, replacement, expected text)
     ("bond_style ice", "bond_style ice moments sideways", "'moments' must be 'seed' or 'potyondy'"),
-    ("bond_style ice", "bond_style ice colour blue", "unknown keyword 'colour' (allowed: moments, quasi2d, breakage, seed)"),
+    ("bond_style ice", "bond_style ice colour blue", "unknown keyword 'colour' (allowed: moments, quasi2d, breakage, seed, stiffness_scale, strength_scale)"),
     ("bond_style ice", "bond_style ice quasi2d", "keyword 'quasi2d' needs a value"),
+    ("bond_style ice", "bond_style ice stiffness_scale soft", "stiffness_scale 'soft' is no per-atom scalar"),
+    ("bond_style ice", "fix soft all property/atom soft scalar yes no no 1.0\nbond_style ice strength_scale soft",
+     "does not send its values to ghost atoms"),
     ("bond_style ice", "bond_style ice quasi2d yes", "it needs 'fix ID all ice/2d'"),
     ("bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}", "bond_coeff 1 -6e10 ${ks} ${sigma_max} ${tau_max}",
      "kn and ks must be > 0"),
