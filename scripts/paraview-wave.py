@@ -107,7 +107,8 @@ def pipeline(pv, run, view, factor, limit):
     bar.ScalarBarLength = 0.3
     bar.ScalarBarThickness = 16
     bar.TitleFontSize, bar.LabelFontSize = 20, 18
-    bar.RangeLabelFormat = "%-#6.1e"
+    bar.AutomaticLabelFormat = 0
+    bar.LabelFormat = bar.RangeLabelFormat = "%-#6.1e"
     cracks = pv.Show(block["cracks"], view)
     cracks.SetRepresentationType("Wireframe")
     cracks.ColorArrayName = [None, ""]
@@ -199,6 +200,11 @@ def main():
         return
     from paraview import servermanager
     from vtkmodules.numpy_interface import dataset_adapter as dsa
+    label = pv.Text()   # says where a zoom is
+    shown = pv.Show(label, view)
+    shown.WindowLocation = "Lower Left Corner"
+    shown.Color = [0, 0, 0]
+    shown.FontSize = 18
     try:
         chosen = wc.pick_times(times, a.tau)
     except ValueError as e:
@@ -215,9 +221,12 @@ def main():
         band = x[abs(x[:, 0] - cx) < a.zoom / 2][:, 1]
         shots.append(("_zoom", (cx - a.zoom / 2, cx + a.zoom / 2, float(band.min()) - 0.2, float(band.max()) + 0.2),
                       builtins.max(240, a.width // 3)))
+        label.Text = "zoom: x = %.1f-%.1f m, around the largest tension (scales equal in x and y)" % (
+            cx - a.zoom / 2, cx + a.zoom / 2)
         for suffix, bounds, height in shots:
             view.ViewSize = [a.width, height]
             frame_camera(view, bounds, a.width, height, margin=1.1 if suffix == "" else 1.0)
+            shown.Visibility = 1 if suffix else 0
             out = os.path.join(a.out or a.run, "paraview_tau%.2f%s.png" % (t, suffix))
             with ic.atomic(out) as tmp:
                 if pv.SaveScreenshot(tmp, view, ImageResolution=[a.width, height], FontScaling="Do not scale fonts") is False:
