@@ -97,8 +97,13 @@ def cleanup():
                 os.kill(int(d.split("/")[2]), signal.SIGKILL)
         except (OSError, ValueError, IndexError):
             pass
-    for m in MOUNTED:
-        subprocess.run(["umount", m], stderr=subprocess.DEVNULL)
+    for m in MOUNTED:   # a process of the last check may still be closing a file there: retry
+        for attempt in range(50):
+            if subprocess.run(["umount", m], stderr=subprocess.DEVNULL).returncode == 0:
+                break
+            time.sleep(0.1)
+        else:
+            subprocess.run(["umount", "-l", m], stderr=subprocess.DEVNULL)   # detached once it is free
     MOUNTED.clear()
 
 
