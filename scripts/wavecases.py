@@ -222,6 +222,21 @@ def frames(run):
     return out
 
 
+def material_stiffness(path):
+    """The stiffness factor of a material file of scripts/calibrate ('variable stiffness equal X';
+    1 for the seed's, path None); raises ic.BadFile if the file has none."""
+    if path is None:
+        return 1.0
+    m = re.search(r"^variable\s+stiffness\s+equal\s+(\S+)", open(path).read(), re.M)
+    try:
+        v = float(m.group(1)) if m else float("nan")
+    except ValueError:
+        v = float("nan")
+    if not v > 0:
+        raise ic.BadFile("%s: no 'variable stiffness equal X' (X > 0): not a material file of scripts/calibrate" % path)
+    return v
+
+
 def pick_times(times, spec):
     """The times named by a --tau argument: 'all', 'last' or a comma-separated list of tau
     values, each matched to a frame within 1e-3; raises ValueError saying what is wrong."""
