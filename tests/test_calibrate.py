@@ -1,0 +1,61 @@
+#!/usr/bin/env python3
+"""scripts/calibrate on a small 1 m x 2 m specimen (seed 3) against the seed's ice (E = 6 GPa,
+nu = 0.3, sigma_t = 2.7 MPa, sigma_c = 9.7 MPa), tolerance 5 %:
+  - it reaches E, nu and sigma_t within the tolerance, and stops naming sigma_c (exit 1: the
+    packing's compression fails by tensile breaks, sigma_c / sigma_t stays near 2-3);
+  - the material file round-trips: input/calibration/uniaxial.in with -var material FILE (the
+    same specimen) gives the modulus and the tensile strength the file's header states (its 4
+    digits), and the bond coefficients the engine echoes are the file's (k^n = stiffness E / D,
+    k^s = shear_ratio k^n, sigma_max = strength E, tau_max = tau_ratio sigma_max);
+  - run again, it takes every test from its cache (no engine run) and writes the same file."""
+import importlib.machinery
+import os
+import re
+import shutil
+import subprocess
+import time
+import numpy as np
+import lmp
+
+report = importlib.machinery.SourceFileLoader(
+    "calibration_report", os.path.join(lmp.ROOT, "scripts", "calibration-report")).load_module()
+OUT = os.path.join(lmp.ROOT, "out", "test_calibrate")
+shutil.rmtree(OUT, ignore_errors=True)
+MAT = os.path.join(OUT, "small.in")
+CMD = ["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "calibrate"), "small", "--width", "1", "--height", "2",
+       "--seed", "3", "--tol", "0.05", "--out", OUT, "--material", MAT]
+
+t0 = time.time()
+p = subprocess.run(CMD, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=lmp.ROOT)
+first = time.time() - t0
+text = open(MAT).read() if os.path.exists(MAT) else ""
+got = re.search(r"achieved: E = (\S+) Pa, nu = (\S+), sigma_t = (\S+) Pa, sigma_c = (\S+) Pa", text)
+lmp.check(p.returncode == 1 and "targets not met within 0.05" in p.stdout and "sigma_c" in p.stdout.splitlines()[-1]
+          and got is not None, "calibrate stops naming sigma_c (exit 1) and writes the file:\n" + p.stdout[-1200:])
+E, nu, st, sc = (float(v) for v in got.groups())
+lmp.check(abs(E / 6e9 - 1) <= 0.05 and abs(nu / 0.3 - 1) <= 0.05 and abs(st / 2.7e6 - 1) <= 0.05,
+          "E %.4g GPa, nu %.3f, sigma_t %.3f MPa within 5 %% of the targets; sigma_c %.2f MPa (target 9.7)"
+          % (E / 1e9, nu, st / 1e6, sc / 1e6))
+
+val = {k: float(re.search(r"^variable %s\s+equal (\S+)" % k, text, re.M).group(1)) for k in ("stiffness", "shear_ratio")}
+val["strength"] = float(re.search(r"^variable sigma_max\s+equal (\S+)\*", text, re.M).group(1))
+val["tau_ratio"] = float(re.search(r"^variable tau_max\s+equal (\S+)\*", text, re.M).group(1))
+run = os.path.join(OUT, "roundtrip")
+_, log = lmp.run("input/calibration/uniaxial.in", {"mode": "tension", "sides": "servo", "material": MAT, "specimen":
+                                                   os.path.join(OUT, "specimen.data"), "out": run, "strain_end": 3 * 2.7e6 / 6e9})
+r = report.analyse(os.path.join(run, "stress_strain.txt"))
+coeff = [float(v) for v in re.findall(r"^bond_coeff 1 ([-+.e\d]+) ([-+.e\d]+) ([-+.e\d]+) ([-+.e\d]+)$",
+                                      open(os.path.join(run, "log.liggghts")).read(), re.M)[-1]]   # substituted
+kn = val["stiffness"] * 6e9 / 0.1
+want = [kn, val["shear_ratio"] * kn, val["strength"] * 6e9, val["tau_ratio"] * val["strength"] * 6e9]
+lmp.check(np.allclose(coeff, want, rtol=1e-6), "the engine's bond_coeff %s = the file's parameters" % coeff)
+lmp.check(abs(r["E_eff"] / E - 1) < 1e-3 and abs(r["peak"] / st - 1) < 1e-3,
+          "the file round-trips: E %.4g GPa, sigma_t %.4g MPa as its header says" % (r["E_eff"] / 1e9, r["peak"] / 1e6))
+
+before = open(MAT).read()
+t0 = time.time()
+p2 = subprocess.run(CMD, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=lmp.ROOT)
+again = time.time() - t0
+strip = lambda s: re.sub(r"commit \w+", "", s)
+lmp.check(p2.returncode == 1 and strip(open(MAT).read()) == strip(before) and again < 0.3 * first,
+          "run again: every test from the cache (%.1f s against %.1f s), the same file" % (again, first))
