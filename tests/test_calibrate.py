@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """scripts/calibrate on a small 1 m x 2 m specimen (seed 3) against the seed's ice (E = 6 GPa,
 nu = 0.3, sigma_t = 2.7 MPa, sigma_c = 9.7 MPa), tolerance 5 %:
-  - it reaches E, nu and sigma_t within the tolerance, and stops naming sigma_c (exit 1: the
-    packing's compression fails by tensile breaks, sigma_c / sigma_t stays near 2-3);
-  - the material file round-trips: input/calibration/uniaxial.in with -var material FILE (the
-    same specimen) gives the modulus and the tensile strength the file's header states (its 4
-    digits), and the bond coefficients the engine echoes are the file's (k^n = stiffness E / D,
+  - it reaches all four targets within the tolerance (exit 0; the full 2.5 m x 5 m specimen
+    cannot reach sigma_c, docs/calibration.md, this one can);
+  - the material file round-trips: input/calibration/uniaxial.in with -var material FILE and
+    the dt its header gives (the same specimen) yields the modulus and the tensile strength the
+    header states (its 4 digits), and the bond coefficients the engine echoes are the file's (k^n = stiffness E / D,
     k^s = shear_ratio k^n, sigma_max = strength E, tau_max = tau_ratio sigma_max);
   - run again, it takes every test from its cache (no engine run) and writes the same file."""
 import importlib.machinery
@@ -30,19 +30,22 @@ p = subprocess.run(CMD, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=T
 first = time.time() - t0
 text = open(MAT).read() if os.path.exists(MAT) else ""
 got = re.search(r"achieved: E = (\S+) Pa, nu = (\S+), sigma_t = (\S+) Pa, sigma_c = (\S+) Pa", text)
-lmp.check(p.returncode == 1 and "targets not met within 0.05" in p.stdout and "sigma_c" in p.stdout.splitlines()[-1]
-          and got is not None, "calibrate stops naming sigma_c (exit 1) and writes the file:\n" + p.stdout[-1200:])
+lmp.check(p.returncode == 0 and "every target within 0.05" in p.stdout and got is not None,
+          "calibrate meets the targets (exit 0) and writes the file:\n" + p.stdout[-1200:])
 E, nu, st, sc = (float(v) for v in got.groups())
-lmp.check(abs(E / 6e9 - 1) <= 0.05 and abs(nu / 0.3 - 1) <= 0.05 and abs(st / 2.7e6 - 1) <= 0.05,
-          "E %.4g GPa, nu %.3f, sigma_t %.3f MPa within 5 %% of the targets; sigma_c %.2f MPa (target 9.7)"
+lmp.check(abs(E / 6e9 - 1) <= 0.05 and abs(nu / 0.3 - 1) <= 0.05 and abs(st / 2.7e6 - 1) <= 0.05
+          and abs(sc / 9.7e6 - 1) <= 0.05,
+          "E %.4g GPa, nu %.3f, sigma_t %.3f MPa, sigma_c %.2f MPa within 5 %% of the targets"
           % (E / 1e9, nu, st / 1e6, sc / 1e6))
 
 val = {k: float(re.search(r"^variable %s\s+equal (\S+)" % k, text, re.M).group(1)) for k in ("stiffness", "shear_ratio")}
 val["strength"] = float(re.search(r"^variable sigma_max\s+equal (\S+)\*", text, re.M).group(1))
 val["tau_ratio"] = float(re.search(r"^variable tau_max\s+equal (\S+)\*", text, re.M).group(1))
 run = os.path.join(OUT, "roundtrip")
+dt = float(re.search(r"^# use: .* -var dt (\S+)", text, re.M).group(1))   # the header's advice
 _, log = lmp.run("input/calibration/uniaxial.in", {"mode": "tension", "sides": "servo", "material": MAT, "specimen":
-                                                   os.path.join(OUT, "specimen.data"), "out": run, "strain_end": 3 * 2.7e6 / 6e9})
+                                                   os.path.join(OUT, "specimen.data"), "out": run, "strain_end": 3 * 2.7e6 / 6e9,
+                                                   "dt": dt})
 r = report.analyse(os.path.join(run, "stress_strain.txt"))
 coeff = [float(v) for v in re.findall(r"^bond_coeff 1 ([-+.e\d]+) ([-+.e\d]+) ([-+.e\d]+) ([-+.e\d]+)$",
                                       open(os.path.join(run, "log.liggghts")).read(), re.M)[-1]]   # substituted
@@ -57,5 +60,5 @@ t0 = time.time()
 p2 = subprocess.run(CMD, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=lmp.ROOT)
 again = time.time() - t0
 strip = lambda s: re.sub(r"commit \w+", "", s)
-lmp.check(p2.returncode == 1 and strip(open(MAT).read()) == strip(before) and again < 0.3 * first,
+lmp.check(p2.returncode == 0 and strip(open(MAT).read()) == strip(before) and again < 0.3 * first,
           "run again: every test from the cache (%.1f s against %.1f s), the same file" % (again, first))
