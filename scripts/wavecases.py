@@ -222,6 +222,20 @@ def frames(run):
     return out
 
 
+def seed_dt(D, stiffness=1.0):
+    """The seed's time step, 1.24e-5 s at D = 0.1 m (Sec. III), scaled with the mean diameter D
+    and by 1/sqrt(stiffness) for a material file's stiffness factor, so that dt/dt_crit stays
+    the seed's."""
+    return 1.24e-5 * D / 0.1 / math.sqrt(stiffness)
+
+
+def calibration_report():
+    """scripts/calibration-report as a module (its analyse() of a stress_strain.txt)."""
+    import importlib.machinery
+    return importlib.machinery.SourceFileLoader("calibration_report",
+                                                os.path.join(ROOT, "scripts", "calibration-report")).load_module()
+
+
 def material_stiffness(path):
     """The stiffness factor of a material file of scripts/calibrate ('variable stiffness equal X';
     1 for the seed's, path None); raises ic.BadFile if the file has none."""

@@ -304,7 +304,7 @@ void BondIce::settings(int narg, char **arg)
       seed_ = ice_integer(error, "bond_style ice", "seed", val);
       if (seed_ <= 0) error->all(FLERR, "Illegal bond_style ice command: 'seed' must be a positive integer");
     } else if (strcmp(key, "stiffness_scale") == 0 || strcmp(key, "strength_scale") == 0) {
-      scale_name_[key[1] == 't' && key[2] == 'r' ? 1 : 0] = strcmp(val, "none") == 0 ? "" : val;
+      scale_name_[strcmp(key, "strength_scale") == 0 ? 1 : 0] = strcmp(val, "none") == 0 ? "" : val;
     } else {
       ice_unknown_keyword(error, "bond_style ice", key,
                           "moments, quasi2d, breakage, seed, stiffness_scale, strength_scale");
