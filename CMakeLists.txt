@@ -37,6 +37,14 @@ if(NOT Eigen3_FOUND)
   message(FATAL_ERROR "Eigen 3 not found (Debian package libeigen3-dev). ${_ice_hint}")
 endif()
 
+find_package(PkgConfig QUIET)
+if(PKG_CONFIG_FOUND)
+  pkg_check_modules(FFTW3 QUIET IMPORTED_TARGET fftw3)
+endif()
+if(NOT FFTW3_FOUND)
+  message(FATAL_ERROR "FFTW 3 not found (Debian package libfftw3-dev, with pkg-config). ${_ice_hint}")
+endif()
+
 include(cmake/LiggghtsEngine.cmake)
 
 file(GLOB ICE_PACKAGE_FILES CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/src/*.cpp" "${PROJECT_SOURCE_DIR}/src/*.h")
@@ -54,7 +62,7 @@ set_source_files_properties(${ICE_PACKAGE_SOURCES} PROPERTIES COMPILE_OPTIONS
 add_library(liggghts_ice SHARED ${ICE_ENGINE_SOURCES} ${ICE_PACKAGE_SOURCES})
 target_include_directories(liggghts_ice PUBLIC "${ICE_STAGE_DIR}")
 target_compile_definitions(liggghts_ice PUBLIC LAMMPS_VTK LAMMPS_JPEG)
-target_link_libraries(liggghts_ice PUBLIC MPI::MPI_CXX ${VTK_LIBRARIES} JPEG::JPEG Eigen3::Eigen)
+target_link_libraries(liggghts_ice PUBLIC MPI::MPI_CXX ${VTK_LIBRARIES} JPEG::JPEG Eigen3::Eigen PkgConfig::FFTW3)
 vtk_module_autoinit(TARGETS liggghts_ice MODULES ${VTK_LIBRARIES})
 
 add_executable(liggghts "${ICE_MAIN_SOURCE}")

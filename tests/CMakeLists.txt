@@ -24,6 +24,11 @@ target_include_directories(test_ice_wave_transmission PRIVATE "${PROJECT_SOURCE_
 target_link_libraries(test_ice_wave_transmission PRIVATE GTest::gtest_main Eigen3::Eigen)
 gtest_discover_tests(test_ice_wave_transmission)
 
+add_executable(test_ice_water_columns unit/test_ice_water_columns.cpp)
+target_include_directories(test_ice_water_columns PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(test_ice_water_columns PRIVATE GTest::gtest_main Eigen3::Eigen PkgConfig::FFTW3)
+gtest_discover_tests(test_ice_water_columns)
+
 # ice_deck_test(NAME script.py [args...]): a Python deck test run from the repository root.
 function(ice_deck_test name)
   add_test(NAME ${name} COMMAND ${ICE_PYTHON} ${ARGN} WORKING_DIRECTORY "${PROJECT_SOURCE_DIR}")

@@ -1,0 +1,341 @@
+/* LIGGGHTS-ICE: fix ice/water (see fix_ice_water.h and src/ice_water_columns.h).
+
+   fix ID group ice/water H rho_w [gravity g] [columns N|auto] [thickness W] [reference FIXID]
+                                  [tolerance t] [start travelling|standing A k omega T]
+
+   The floe (x along it, periodic with length L; y up) is cut into N columns of width L/N by
+   the atoms' reference x (their x when the water was at rest, kept by a fix store/state), so a
+   column is a fixed set of atoms. Its vertical displacement is the mass-weighted mean
+       W_c = sum_i m_i (y_i - y_ref,i) / M_c
+   and the water's force on it, P_c = -G W_c - (K a)_c (buoyancy and added mass, on the bottom
+   area S = (L/N) W, W the floe's width in z: the layer's thickness or the slab's lz), is
+   shared among its atoms by mass, f_y,i += m_i P_c / M_c: the generalized force of the water's
+   energy on the atoms (thin-plate view: how the load is spread through the thickness does not
+   matter for waves much longer than the floe is thick). The columns' accelerations a solve
+       (diag(M) + K) a = F - G W,   F_c = sum of the atoms' f_y
+   each step, with every other force already in f (so the fix belongs after the force fixes),
+   which makes the velocity-Verlet step that of the floe with the water's mass added: the
+   energy ice + water is conserved but for the integration error.
+
+   'start': for the first T seconds the columns' mean displacements are driven along
+       W_c(s) = A r(s) cos(k x_c - omega (s - T))   (standing: A r(s) cos(k x_c)),
+       r(s) = (1 - cos(pi s / T)) / 2,
+   (their accelerations prescribed: the same sharing, with a_c = W_c''(s)) while the atoms move
+   freely about their column's mean, so the floe takes its own bent shape; at s = T the columns
+   hold u = A cos(k x) and v = A omega sin(k x) (standing: 0) and the water takes over. */
+
+#include "fix_ice_water.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include "atom.h"
+#include "comm.h"
+#include "domain.h"
+#include "error.h"
+#include "fix_store_state.h"
+#include "group.h"
+#include "ice_args.h"
+#include "ice_restart_section.h"
+#include "ice_water_columns.h"
+#include "modify.h"
+#include "update.h"
+
+using namespace LAMMPS_NS;
+using namespace FixConst;
+
+namespace {
+const char *const CMD = "fix ice/water";
+const int MAX_ITER = 200;
+enum { NONE, TRAVELLING, STANDING };
+}
+
+FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
+  Fix(lmp, narg, arg), gravity(9.81), thickness(0.0), tolerance(1e-12), ncolumns_asked(0), id_ref(NULL),
+  start_mode(NONE), start_A(0.0), start_k(0.0), start_omega(0.0), start_T(0.0), origin(update->ntimestep),
+  own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), iterations(0), energy_step(-1)
+{
+  if (narg < 5)
+    error->all(FLERR, "Illegal fix ice/water command: expected 'fix ID group ice/water H rho_w [gravity g] "
+               "[columns N|auto] [thickness W] [reference FIXID] [tolerance t]'");
+  depth = ice_number(error, CMD, "H", arg[3]);
+  density = ice_number(error, CMD, "rho_w", arg[4]);
+  if (depth <= 0.0 || density <= 0.0)
+    error->all(FLERR, "Illegal fix ice/water command: the depth H and the density rho_w must be > 0");
+  std::string reference;
+  for (int iarg = 5; iarg < narg; iarg += 2) {
+    const char *key = arg[iarg];
+    if (strcmp(key, "gravity") && strcmp(key, "columns") && strcmp(key, "thickness") && strcmp(key, "reference") &&
+        strcmp(key, "tolerance") && strcmp(key, "start"))
+      ice_unknown_keyword(error, CMD, key, "gravity, columns, thickness, reference, tolerance, start");
+    ice_need_value(error, CMD, iarg, narg, arg);
+    if (!strcmp(key, "start")) {
+      if (iarg + 5 >= narg)
+        error->all(FLERR, "Illegal fix ice/water command: 'start' needs 5 values: travelling|standing A k omega T");
+      if (strcmp(arg[iarg + 1], "travelling") && strcmp(arg[iarg + 1], "standing"))
+        error->all(FLERR, ("Illegal fix ice/water command: 'start' takes travelling or standing, got '" +
+                           std::string(arg[iarg + 1]) + "'").c_str());
+      start_mode = strcmp(arg[iarg + 1], "travelling") ? STANDING : TRAVELLING;
+      start_A = ice_number(error, CMD, "start A", arg[iarg + 2]);
+      start_k = ice_number(error, CMD, "start k", arg[iarg + 3]);
+      start_omega = ice_number(error, CMD, "start omega", arg[iarg + 4]);
+      start_T = ice_number(error, CMD, "start T", arg[iarg + 5]);
+      if (start_A <= 0.0 || start_k <= 0.0 || start_omega < 0.0 || start_T <= 0.0)
+        error->all(FLERR, "Illegal fix ice/water command: 'start' needs A > 0, k > 0, omega >= 0 and T > 0");
+      iarg += 4;
+      continue;
+    }
+    const char *value = arg[iarg + 1];
+    if (!strcmp(key, "gravity")) {
+      gravity = ice_number(error, CMD, "gravity", value);
+      if (gravity < 0.0) error->all(FLERR, "Illegal fix ice/water command: 'gravity' must be >= 0");
+    } else if (!strcmp(key, "columns")) {
+      ncolumns_asked = strcmp(value, "auto") == 0 ? 0 : ice_integer(error, CMD, "columns", value);
+      if (strcmp(value, "auto") && ncolumns_asked < 2)
+        error->all(FLERR, "Illegal fix ice/water command: 'columns' must be an integer >= 2 or 'auto'");
+    } else if (!strcmp(key, "thickness")) {
+      thickness = ice_number(error, CMD, "thickness", value);
+      if (thickness <= 0.0) error->all(FLERR, "Illegal fix ice/water command: 'thickness' must be > 0");
+    } else if (!strcmp(key, "tolerance")) {
+      tolerance = ice_number(error, CMD, "tolerance", value);
+      if (tolerance <= 0.0 || tolerance >= 1e-3)
+        error->all(FLERR, "Illegal fix ice/water command: 'tolerance' must be > 0 and < 1e-3");
+    } else {
+      reference = value;
+    }
+  }
+  if (!domain->xperiodic)
+    error->all(FLERR, "Fix ice/water needs a periodic x boundary (boundary p ...): the floe is periodic in x");
+  if (domain->dimension != 3) error->all(FLERR, "Fix ice/water needs dimension 3 (a layer or a slab of spheres)");
+  if (!atom->rmass_flag || !atom->radius_flag) error->all(FLERR, "Fix ice/water needs spheres (atom style granular)");
+
+  // the reference: the atoms' x y with the water at rest (now, by post_create(), unless a fix
+  // store/state is named)
+  own_ref = reference.empty();
+  if (own_ref) reference = std::string(id) + "_ref";
+  id_ref = new char[reference.size() + 1];
+  strcpy(id_ref, reference.c_str());
+
+  restart_global = 1;
+  scalar_flag = 1;
+  vector_flag = 1;
+  size_vector = 4;
+  global_freq = 1;
+  extscalar = 1;
+  extvector = -1;
+  extlist = new int[4]{1, 1, 0, 0};
+  energy[0] = energy[1] = energy[2] = 0.0;
+}
+
+FixIceWater::~FixIceWater()
+{
+  if (own_ref && modify->find_fix(id_ref) >= 0) modify->delete_fix(id_ref);
+  delete[] id_ref;
+  delete[] extlist;
+}
+
+// the fix's own reference, once it is in the engine's list of fixes (a fix added from a
+// constructor would take the slot the engine is filling)
+void FixIceWater::post_create()
+{
+  if (!own_ref || modify->find_fix(id_ref) >= 0) return;
+  char zero[] = "0", xs[] = "x", ys[] = "y", store[] = "store/state";
+  char *rarg[6] = {id_ref, group->names[igroup], store, zero, xs, ys};
+  modify->add_fix(6, rarg);
+}
+
+int FixIceWater::setmask()
+{
+  return POST_FORCE;
+}
+
+void FixIceWater::init()
+{
+  const int ifix = modify->find_fix(id_ref);
+  if (ifix < 0)
+    error->all(FLERR, ("Fix ice/water: the reference fix '" + std::string(id_ref) + "' does not exist").c_str());
+  Fix *f = modify->fix[ifix];
+  if (strcmp(f->style, "store/state") != 0 || !f->peratom_flag || f->size_peratom_cols < 2)
+    error->all(FLERR, ("Fix ice/water: the reference '" + std::string(id_ref) + "' must be a fix store/state "
+                       "whose first two values are x y (e.g. 'fix ref all store/state 0 x y')").c_str());
+  ref = static_cast<FixStoreState *>(f);
+  for (int i = 0; i < modify->nfix; i++)
+    if (strcmp(modify->fix[i]->style, "wave/ice") == 0 && (group->bitmask[modify->fix[i]->igroup] & groupbit))
+      error->all(FLERR, ("Fix ice/water: fix wave/ice '" + std::string(modify->fix[i]->id) + "' imposes the "
+                         "vertical motion of the same atoms; the water cannot act with it (unfix it first)").c_str());
+}
+
+int FixIceWater::column_of(double xref) const
+{
+  int c = static_cast<int>(std::floor((xref - xlo) / width));
+  c %= columns->size();
+  return c < 0 ? c + columns->size() : c;
+}
+
+// the columns over the box's periodic length, their masses from the reference x
+void FixIceWater::build_columns()
+{
+  double *rmass = atom->rmass, *radius = atom->radius, **xref = ref->array_atom;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal;
+  double local[2] = {0.0, 0.0}, total[2];
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) {
+      if (!(mask[i] & ref->groupbit))
+        error->one(FLERR, ("Fix ice/water: an atom of the group is not in the group of the reference fix '" +
+                           std::string(id_ref) + "'").c_str());
+      local[0] += 1.0;
+      local[1] += 2.0 * radius[i];
+    }
+  MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (total[0] == 0.0) error->all(FLERR, "Fix ice/water: its group has no atoms");
+  const int n = ncolumns_asked ? ncolumns_asked : static_cast<int>(domain->xprd / (2.0 * total[1] / total[0]));
+  if (n < 2) error->all(FLERR, "Fix ice/water: the floe is shorter than 2 columns of 2 mean diameters; set 'columns'");
+  const double area = domain->xprd / n * (thickness > 0.0 ? thickness : domain->zprd);
+  if (!columns || columns->size() != n || length != domain->xprd) {
+    const IceWater::Water water = {depth, density, gravity};
+    columns.reset(new IceWater::Columns(n, domain->xprd, area, water));
+    if (int(accel.size()) != n) accel.assign(n, 0.0);
+  }
+  length = domain->xprd;
+  xlo = domain->boxlo[0];
+  width = length / n;
+  std::vector<double> mine(n, 0.0);
+  mass.assign(n, 0.0);
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) mine[column_of(xref[i][0])] += rmass[i];
+  MPI_Allreduce(mine.data(), mass.data(), n, MPI_DOUBLE, MPI_SUM, world);
+  for (int c = 0; c < n; c++)
+    if (mass[c] == 0.0) {
+      char msg[256];
+      snprintf(msg, sizeof(msg), "Fix ice/water: column %d (x from %g to %g) holds no atom of the group; use fewer "
+               "columns (keyword 'columns', now %d)", c + 1, xlo + c * width, xlo + (c + 1) * width, n);
+      error->all(FLERR, msg);
+    }
+  columns->set_masses(mass);
+  sums.assign(2 * n, 0.0);
+}
+
+void FixIceWater::setup(int vflag)
+{
+  build_columns();
+  energy_step = -1;   // a command between runs (velocity, set) may have moved the atoms
+  post_force(vflag);
+}
+
+void FixIceWater::post_force(int)
+{
+  double **x = atom->x, **f = atom->f, *rmass = atom->rmass, **xref = ref->array_atom;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal, n = columns->size();
+  std::vector<double> local(2 * n, 0.0);
+  where.resize(nlocal);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int c = where[i] = column_of(xref[i][0]);
+    local[c] += f[i][1];
+    local[n + c] += rmass[i] * (x[i][1] - xref[i][1]);
+  }
+  MPI_Allreduce(local.data(), sums.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
+  // rhs = F - G W into local[0..n)
+  const double G = columns->stiffness();
+  for (int c = 0; c < n; c++) local[c] = sums[c] - G * sums[n + c] / mass[c];
+  local.resize(n);
+  if (driving()) {   // the start: the columns' accelerations are prescribed
+    for (int c = 0; c < n; c++) accel[c] = driven_accel(c);
+    iterations = 0;
+  } else {
+    iterations = columns->solve(local, accel, tolerance, MAX_ITER);
+  }
+  if (iterations < 0)
+    error->all(FLERR, "Fix ice/water: the added-mass solve did not converge in 200 iterations (the columns' "
+               "masses differ too much: use fewer columns)");
+  // each atom's share of its column's water force P_c = M_c a_c - F_c
+  for (int c = 0; c < n; c++) local[c] = accel[c] - sums[c] / mass[c];
+  for (int i = 0; i < nlocal; i++)
+    if (mask[i] & groupbit) f[i][1] += rmass[i] * local[where[i]];
+}
+
+bool FixIceWater::driving() const
+{
+  return start_mode != NONE && (update->ntimestep - origin) * update->dt < start_T;
+}
+
+// W_c''(s) of the start (see the top of the file), s the time since the fix was defined
+double FixIceWater::driven_accel(int c) const
+{
+  const double s = (update->ntimestep - origin) * update->dt, q = M_PI / start_T;
+  const double r = 0.5 * (1.0 - std::cos(q * s)), dr = 0.5 * q * std::sin(q * s), ddr = 0.5 * q * q * std::cos(q * s);
+  const double w = start_mode == TRAVELLING ? start_omega : 0.0;
+  const double phase = start_k * (xlo + (c + 0.5) * width) - w * (s - start_T);
+  return start_A * ((ddr - r * w * w) * std::cos(phase) + 2.0 * dr * w * std::sin(phase));
+}
+
+// the water's energies and the largest horizontal drift from the reference, once per step
+void FixIceWater::energies()
+{
+  if (energy_step == update->ntimestep) return;
+  energy_step = update->ntimestep;
+  double **x = atom->x, **v = atom->v, *rmass = atom->rmass, **xref = ref->array_atom;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal, n = columns->size();
+  std::vector<double> local(2 * n, 0.0), all(2 * n);
+  double drift = 0.0, drift_all;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int c = column_of(xref[i][0]);
+    local[c] += rmass[i] * (x[i][1] - xref[i][1]);
+    local[n + c] += rmass[i] * v[i][1];
+    double dx = std::fabs(x[i][0] - xref[i][0]);
+    dx = std::fmod(dx, length);
+    drift = std::fmax(drift, std::fmin(dx, length - dx));
+  }
+  MPI_Allreduce(local.data(), all.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&drift, &drift_all, 1, MPI_DOUBLE, MPI_MAX, world);
+  std::vector<double> W(n), V(n);
+  for (int c = 0; c < n; c++) {
+    W[c] = all[c] / mass[c];
+    V[c] = all[n + c] / mass[c];
+  }
+  energy[0] = columns->potential(W);
+  energy[1] = columns->kinetic(V);
+  energy[2] = drift_all / width;
+}
+
+double FixIceWater::compute_scalar()
+{
+  if (!columns) return 0.0;
+  energies();
+  return energy[0] + energy[1];
+}
+
+// [1] buoyancy energy, [2] kinetic energy of the added mass [J], [3] iterations of the last
+// solve, [4] the largest horizontal drift of an atom from its reference x, in column widths
+double FixIceWater::compute_vector(int m)
+{
+  if (!columns) return 0.0;
+  if (m == 2) return iterations;
+  energies();
+  return m == 3 ? energy[2] : energy[m];
+}
+
+// {N, the step the fix was defined at, the columns' last accelerations}: the start and the next
+// solve go on where an uninterrupted run would
+void FixIceWater::write_restart(FILE *fp)
+{
+  std::vector<double> list = {double(accel.size()), double(origin)};
+  list.insert(list.end(), accel.begin(), accel.end());
+  if (comm->me == 0) ice_restart_write(fp, list.data(), list.size());
+}
+
+void FixIceWater::restart(char *buf)
+{
+  int32_t count = 1;   // the section's length, checked again with the magic and checksum below
+  if (memcmp(buf, IceRestartSection::MAGIC, 8) == 0) memcpy(&count, buf + 8, 4);
+  if (count < 2) count = 2;
+  const double *list = ice_restart_read(buf, count, "Fix ice/water", id, error);
+  origin = bigint(list[1]);
+  accel.assign(list + 2, list + count);
+  if (ncolumns_asked && int(accel.size()) != ncolumns_asked)
+    error->all(FLERR, "Fix ice/water: the restart file's column count differs from 'columns'");
+}

@@ -1,0 +1,85 @@
+/* LIGGGHTS-ICE: fix ice/water, linear water of finite depth under a floe that is periodic in x:
+   buoyancy and the water's inertia (added mass, solved implicitly) on columns of the floe, so
+   that waves are carried by the floe rather than imposed. Doc: docs/styles/fix_ice_water.md */
+
+#ifdef FIX_CLASS
+
+FixStyle(ice/water,FixIceWater)
+
+#else
+
+#ifndef LMP_FIX_ICE_WATER_H
+#define LMP_FIX_ICE_WATER_H
+
+#include <memory>
+#include <vector>
+#include "fix.h"
+
+namespace IceWater { class Columns; }
+
+namespace LAMMPS_NS {
+
+class FixIceWater : public Fix {
+ public:
+  FixIceWater(class LAMMPS *, int, char **);
+  ~FixIceWater();
+  void post_create();
+  int setmask();
+  void init();
+  void setup(int);
+  void post_force(int);
+  double compute_scalar();
+  double compute_vector(int);
+  void write_restart(FILE *);
+  void restart(char *);
+
+ private:
+  double depth, density, gravity, thickness, tolerance;
+  int ncolumns_asked;            // 0: 2 mean diameters wide
+  int start_mode;                // NONE, TRAVELLING or STANDING: the columns driven into a wave first
+  double start_A, start_k, start_omega, start_T;
+  bigint origin;                 // step at which the fix was defined (the start begins)
+  char *id_ref;                  // fix store/state with the reference x y (the water at rest)
+  bool own_ref;                  // made by this fix
+  class FixStoreState *ref;
+  std::unique_ptr<IceWater::Columns> columns;
+  double length, xlo, width;     // the periodic length, its start, a column's width
+  std::vector<double> mass;      // per column
+  std::vector<double> accel;     // the columns' accelerations of the last solve (the next start)
+  std::vector<double> sums;      // per column: force, m (y - y_ref) (or m v_y); reduced over ranks
+  std::vector<int> where;        // per local atom: its column
+  int iterations;                // of the last solve
+  bigint energy_step;            // step of the cached energies
+  double energy[3];              // potential, kinetic, drift / width
+
+  int column_of(double xref) const;
+  bool driving() const;
+  double driven_accel(int c) const;
+  void build_columns();
+  void energies();
+};
+
+}
+
+#endif
+#endif
+
+/* ERROR/WARNING messages:
+
+E: Illegal fix ice/water command: ...
+
+The syntax is 'fix ID group ice/water H rho_w [keyword value ...]'; the message names the
+argument and what is allowed.
+
+E: Fix ice/water: ...
+
+E: Illegal fix ice/water command: ... start ...
+
+'start travelling|standing A k omega T': A > 0, k > 0, omega >= 0, T > 0.
+
+E: Fix ice/water: ...
+
+The floe does not fit the model (a column without atoms, no periodic x, fix wave/ice acting
+on the same atoms, a solve that did not converge); the message says which and what to do.
+
+*/

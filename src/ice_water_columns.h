@@ -1,0 +1,165 @@
+/* LIGGGHTS-ICE: linear water of depth H under a periodic floe cut into N columns of equal width
+   (fix ice/water; docs/styles/fix_ice_water.md). Free of the engine, so that it can be tested
+   alone (tests/unit/test_ice_water_columns.cpp).
+
+   Linear potential flow under an ice cover, periodic in x with length L: for a Fourier mode
+   k = 2 pi n / L (n >= 1) of the cover's vertical displacement w, the pressure on the bottom is
+       p_k = rho_w g w_k + rho_w w''_k / (k tanh kH)                       (buoyancy + added mass)
+   which with a thin plate gives the dispersion relation of src/ice_wave_dispersion.h,
+   omega^2 (rho_w + rho_i h k tanh kH) = k tanh kH (B k^4 + rho_w g). The mean (n = 0) feels the
+   buoyancy only: uniform heave of a periodic cover would need water to leave the domain.
+
+   On the columns (area S each, bottom displacements W_c, accelerations a_c) the water's force is
+       P = -G W - K a,   G = rho_w g S,   K = rho_w S C,
+   C the circulant operator of symbol 1/(k tanh kH) (0 for n = 0), applied with a real FFT
+   (FFTW). The water's energy is G |W|^2 / 2 + V.K V / 2 (V the columns' vertical velocities).
+   The added mass is 10-20 times the ice's for the seed's waves, so the columns' accelerations
+   are solved implicitly with their masses M_c and forces F_c:
+       (diag(M) + K) a = F - G W
+   by conjugate gradients preconditioned with (M_mean + K)^-1 (diagonal in Fourier space, exact
+   for equal masses), started from the last solution. */
+
+#ifndef LMP_ICE_WATER_COLUMNS_H
+#define LMP_ICE_WATER_COLUMNS_H
+
+#include <fftw3.h>
+#include <cmath>
+#include <stdexcept>
+#include <vector>
+
+namespace IceWater {
+
+struct Water {
+  double depth;     // H [m]
+  double density;   // rho_w [kg/m^3]
+  double gravity;   // g [m/s^2]
+};
+
+class Columns {
+ public:
+  // n columns over the periodic length L, each with bottom area S [m^2]
+  Columns(int n, double length, double area, const Water &water) :
+    n_(checked(n, length, area, water)), modes_(n / 2 + 1), stiffness_(water.density * water.gravity * area), symbol_(modes_, 0.0),
+    precond_(modes_, 0.0), mass_(n, 0.0), r_(n), z_(n), p_(n), q_(n), real_(fftw_alloc_real(n)), spectrum_(fftw_alloc_complex(modes_))
+  {
+    forward_ = fftw_plan_dft_r2c_1d(n, real_, spectrum_, FFTW_ESTIMATE);
+    backward_ = fftw_plan_dft_c2r_1d(n, spectrum_, real_, FFTW_ESTIMATE);
+    for (int m = 1; m < modes_; m++) {
+      const double k = 2.0 * M_PI * m / length;
+      symbol_[m] = water.density * area / (k * std::tanh(k * water.depth));   // K's eigenvalue
+    }
+  }
+  ~Columns()
+  {
+    fftw_destroy_plan(forward_);
+    fftw_destroy_plan(backward_);
+    fftw_free(real_);
+    fftw_free(spectrum_);
+  }
+  Columns(const Columns &) = delete;
+  Columns &operator=(const Columns &) = delete;
+
+  int size() const { return n_; }
+  double stiffness() const { return stiffness_; }   // G = rho_w g S [N/m]
+  double added_mass(int mode) const { return symbol_[mode]; }   // K's eigenvalue of mode n [kg]
+
+  // the columns' masses (each > 0); the preconditioner takes their mean
+  void set_masses(const std::vector<double> &mass)
+  {
+    double mean = 0.0;
+    for (int c = 0; c < n_; c++) {
+      if (!(mass[c] > 0.0)) throw std::invalid_argument("every column needs a mass > 0");
+      mean += mass[c];
+    }
+    mass_ = mass;
+    mean /= n_;
+    for (int m = 0; m < modes_; m++) precond_[m] = 1.0 / (mean + symbol_[m]);
+  }
+
+  // out = K v (the added mass's force per unit acceleration)
+  void apply_added_mass(const double *v, double *out) { filter(v, out, symbol_); }
+
+  // a: solves (diag(M) + K) a = rhs to |residual| <= tol |rhs|, starting from a's values;
+  // returns the iterations taken, or -1 if max_iter did not reach tol
+  int solve(const std::vector<double> &rhs, std::vector<double> &a, double tol, int max_iter)
+  {
+    std::vector<double> &r = r_, &z = z_, &p = p_, &q = q_;
+    const double bound = tol * norm(rhs);
+    apply(a, q);
+    for (int c = 0; c < n_; c++) r[c] = rhs[c] - q[c];
+    if (norm(r) <= bound) return 0;
+    filter(r.data(), z.data(), precond_);
+    p = z;
+    double rz = dot(r, z);
+    for (int it = 1; it <= max_iter; it++) {
+      apply(p, q);
+      const double alpha = rz / dot(p, q);
+      for (int c = 0; c < n_; c++) {
+        a[c] += alpha * p[c];
+        r[c] -= alpha * q[c];
+      }
+      if (norm(r) <= bound) return it;
+      filter(r.data(), z.data(), precond_);
+      const double next = dot(r, z), beta = next / rz;
+      rz = next;
+      for (int c = 0; c < n_; c++) p[c] = z[c] + beta * p[c];
+    }
+    return -1;
+  }
+
+  // the water's energy: buoyancy G |W|^2 / 2 and the added mass's kinetic energy V.K V / 2
+  double potential(const std::vector<double> &W) const { return 0.5 * stiffness_ * dot(W, W); }
+  double kinetic(const std::vector<double> &V)
+  {
+    std::vector<double> KV(n_);
+    apply_added_mass(V.data(), KV.data());
+    return 0.5 * dot(V, KV);
+  }
+
+ private:
+  int n_, modes_;
+  double stiffness_;
+  std::vector<double> symbol_, precond_, mass_;
+  std::vector<double> r_, z_, p_, q_;   // the solver's work vectors
+  double *real_;
+  fftw_complex *spectrum_;
+  fftw_plan forward_, backward_;
+
+  static int checked(int n, double length, double area, const Water &water)
+  {
+    if (n < 2) throw std::invalid_argument("at least 2 columns");
+    if (!(length > 0.0 && area > 0.0 && water.depth > 0.0 && water.density > 0.0 && water.gravity >= 0.0))
+      throw std::invalid_argument("length, area, depth and density must be > 0, gravity >= 0");
+    return n;
+  }
+
+  // out = the circulant operator of the given real symbol (per mode 0..n/2) applied to in
+  void filter(const double *in, double *out, const std::vector<double> &symbol)
+  {
+    for (int c = 0; c < n_; c++) real_[c] = in[c];
+    fftw_execute(forward_);
+    for (int m = 0; m < modes_; m++) {
+      const double s = symbol[m] / n_;   // FFTW's transforms are unnormalised
+      spectrum_[m][0] *= s;
+      spectrum_[m][1] *= s;
+    }
+    fftw_execute(backward_);
+    for (int c = 0; c < n_; c++) out[c] = real_[c];
+  }
+  void apply(const std::vector<double> &v, std::vector<double> &out)   // (diag(M) + K) v
+  {
+    filter(v.data(), out.data(), symbol_);
+    for (int c = 0; c < n_; c++) out[c] += mass_[c] * v[c];
+  }
+  static double dot(const std::vector<double> &u, const std::vector<double> &v)
+  {
+    double s = 0.0;
+    for (size_t c = 0; c < u.size(); c++) s += u[c] * v[c];
+    return s;
+  }
+  static double norm(const std::vector<double> &u) { return std::sqrt(dot(u, u)); }
+};
+
+}  // namespace IceWater
+
+#endif

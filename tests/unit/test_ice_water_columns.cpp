@@ -1,0 +1,144 @@
+// Unit tests of the water under the floe's columns (src/ice_water_columns.h): the added-mass
+// operator against the dense matrix of its definition (a sum over modes, no FFT), the implicit
+// solve against a dense Cholesky solve (Eigen), the energies against their closed forms on a
+// single mode, and a mass-spring column system's free oscillation against omega^2 = G/(M + K_n).
+#include <gtest/gtest.h>
+#include <Eigen/Dense>
+#include <cmath>
+#include <random>
+#include <stdexcept>
+#include <vector>
+#include "ice_water_columns.h"
+
+using namespace IceWater;
+
+namespace {
+
+const Water SEA = {100.0, 1025.0, 9.81};
+const double LENGTH = 104.7, AREA = 0.5 * 0.1;   // 0.5 m columns of a 0.1 m thick layer
+
+// K_n = rho_w S / (k tanh kH), k = 2 pi n / L; 0 for the mean
+double added_mass(int n)
+{
+  if (n == 0) return 0.0;
+  const double k = 2.0 * M_PI * n / LENGTH;
+  return SEA.density * AREA / (k * std::tanh(k * SEA.depth));
+}
+
+// the circulant matrix of the operator: K_cd = 1/N sum_m K_|m| cos(2 pi m (c - d) / N)
+Eigen::MatrixXd dense_added_mass(int N)
+{
+  Eigen::MatrixXd K(N, N);
+  for (int c = 0; c < N; c++)
+    for (int d = 0; d < N; d++) {
+      double s = 0.0;
+      for (int m = 0; m < N; m++) s += added_mass(m <= N / 2 ? m : N - m) * std::cos(2.0 * M_PI * m * (c - d) / N);
+      K(c, d) = s / N;
+    }
+  return K;
+}
+
+std::vector<double> random_vector(int N, double lo, double hi, unsigned seed)
+{
+  std::mt19937 gen(seed);
+  std::uniform_real_distribution<double> u(lo, hi);
+  std::vector<double> v(N);
+  for (double &x : v) x = u(gen);
+  return v;
+}
+
+}  // namespace
+
+TEST(WaterColumns, AddedMassMatchesItsDenseMatrix)
+{
+  for (int N : {16, 33, 210}) {   // even, odd, not a power of two
+    Columns cols(N, LENGTH, AREA, SEA);
+    const std::vector<double> v = random_vector(N, -1.0, 1.0, N);
+    std::vector<double> out(N);
+    cols.apply_added_mass(v.data(), out.data());
+    const Eigen::VectorXd ref = dense_added_mass(N) * Eigen::Map<const Eigen::VectorXd>(v.data(), N);
+    for (int c = 0; c < N; c++) EXPECT_NEAR(out[c], ref(c), 1e-12 * ref.cwiseAbs().maxCoeff()) << N << " " << c;
+  }
+}
+
+TEST(WaterColumns, SolveMatchesDenseCholesky)
+{
+  const int N = 64;
+  Columns cols(N, LENGTH, AREA, SEA);
+  const std::vector<double> mass = random_vector(N, 20.0, 40.0, 7);   // masses that differ by up to 2x
+  cols.set_masses(mass);
+  const std::vector<double> rhs = random_vector(N, -1e3, 1e3, 8);
+  std::vector<double> a(N, 0.0);
+  const int it = cols.solve(rhs, a, 1e-13, 200);
+  ASSERT_GT(it, 0);
+  Eigen::MatrixXd A = dense_added_mass(N);
+  for (int c = 0; c < N; c++) A(c, c) += mass[c];
+  const Eigen::VectorXd ref = A.llt().solve(Eigen::Map<const Eigen::VectorXd>(rhs.data(), N));
+  for (int c = 0; c < N; c++) EXPECT_NEAR(a[c], ref(c), 1e-11 * ref.cwiseAbs().maxCoeff());
+  // started from the answer, no iteration is needed; equal masses: the preconditioner is exact
+  EXPECT_EQ(cols.solve(rhs, a, 1e-10, 200), 0);
+  cols.set_masses(std::vector<double>(N, 30.0));
+  std::vector<double> b(N, 0.0);
+  EXPECT_LE(cols.solve(rhs, b, 1e-13, 200), 1);
+}
+
+TEST(WaterColumns, EnergiesOfOneMode)
+{
+  const int N = 128, n = 3;
+  Columns cols(N, LENGTH, AREA, SEA);
+  std::vector<double> w(N);
+  for (int c = 0; c < N; c++) w[c] = 0.2 * std::cos(2.0 * M_PI * n * (c + 0.5) / N + 0.4);
+  // sum of cos^2 over the columns is N/2
+  EXPECT_NEAR(cols.potential(w), 0.5 * SEA.density * SEA.gravity * AREA * 0.04 * N / 2, 1e-9);
+  EXPECT_NEAR(cols.kinetic(w), 0.5 * added_mass(n) * 0.04 * N / 2, 1e-9 * added_mass(n));
+  std::vector<double> flat(N, 0.3);   // the mean has no added mass
+  EXPECT_NEAR(cols.kinetic(flat), 0.0, 1e-9);
+}
+
+// Columns of mass M on springs G under the water, mode n: omega^2 = G / (M + K_n), by
+// velocity Verlet with the implicit solve, over 20 periods
+TEST(WaterColumns, ColumnModeOscillatesAtItsFrequency)
+{
+  const int N = 32, n = 2;
+  const double M = 25.0;
+  Columns cols(N, LENGTH, AREA, SEA);
+  cols.set_masses(std::vector<double>(N, M));
+  const double G = cols.stiffness(), omega = std::sqrt(G / (M + added_mass(n)));
+  const double period = 2.0 * M_PI / omega, dt = period / 2000.0;
+  std::vector<double> W(N), V(N, 0.0), a(N, 0.0), rhs(N);
+  for (int c = 0; c < N; c++) W[c] = 0.01 * std::cos(2.0 * M_PI * n * c / N);
+  auto accel = [&]() {
+    for (int c = 0; c < N; c++) rhs[c] = -G * W[c];
+    ASSERT_GE(cols.solve(rhs, a, 1e-13, 200), 0);
+  };
+  accel();
+  const double E0 = cols.potential(W);
+  const int steps = 20 * 2000;
+  std::vector<double> crossings;   // downward zero crossings of column 0, interpolated
+  for (int s = 0; s < steps; s++) {
+    const double before = W[0];
+    for (int c = 0; c < N; c++) V[c] += 0.5 * dt * a[c];
+    for (int c = 0; c < N; c++) W[c] += dt * V[c];
+    accel();
+    for (int c = 0; c < N; c++) V[c] += 0.5 * dt * a[c];
+    if (before > 0.0 && W[0] <= 0.0) crossings.push_back((s + before / (before - W[0])) * dt);
+  }
+  ASSERT_EQ(crossings.size(), 20u);
+  // the period from 19 cycles, to the Verlet phase error (omega dt)^2 / 24 = 4e-7
+  EXPECT_NEAR((crossings.back() - crossings.front()) / 19.0 / period, 1.0, 2e-6);
+  double kin = 0.0;
+  for (int c = 0; c < N; c++) kin += 0.5 * M * V[c] * V[c];
+  EXPECT_NEAR(kin + cols.kinetic(V) + cols.potential(W), E0, 1e-5 * E0);
+}
+
+TEST(WaterColumns, RefusesBadInput)
+{
+  EXPECT_THROW(Columns(1, LENGTH, AREA, SEA), std::invalid_argument);
+  EXPECT_THROW(Columns(8, -1.0, AREA, SEA), std::invalid_argument);
+  const Water dry = {0.0, 1025.0, 9.81};
+  EXPECT_THROW(Columns(8, LENGTH, AREA, dry), std::invalid_argument);
+  Columns cols(8, LENGTH, AREA, SEA);
+  std::vector<double> mass(8, 1.0);
+  mass[3] = 0.0;
+  EXPECT_THROW(cols.set_masses(mass), std::invalid_argument);
+}
