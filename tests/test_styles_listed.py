@@ -26,7 +26,7 @@ def section(title):
 EXPECTED = {
     "Compute styles:": {"ice/bonds", "ice/bond/local", "ice/fragments", "ice/contacts"},
     "Fix styles": {"ice/bond/history", "ice/breaks", "ice/2d", "check/timestep/ice", "wave/ice", "ice/contact/energy",
-                   "ice/servo"},
+                   "ice/servo", "ice/water"},
     "Dump styles:": {"ice/vtk"},
     "Command styles": {"create_ice_bonds"},
 }
