@@ -138,12 +138,12 @@ def launcher(np_):
     return prefix, dict(os.environ, OMPI_ALLOW_RUN_AS_ROOT="1", OMPI_ALLOW_RUN_AS_ROOT_CONFIRM="1")
 
 
-def run_dir(case, size, transmission="seed", root=None, dt_factor=1.0, seed=1):
-    """Where a case's run goes: ROOT/out/wave (or root)/case<case>_<size>[_computed][_dt<f>][_s<seed>]
-    (no _s for the packing of seed 1)."""
-    return os.path.join(root or os.path.join(ROOT, "out", "wave"), "case%s_%s%s%s%s" % (
-        case, size, "_computed" if transmission == "computed" else "", "_dt%g" % dt_factor if dt_factor != 1 else "",
-        "_s%d" % seed if seed != 1 else ""))
+def run_dir(case, size, transmission="seed", root=None, dt_factor=1.0, seed=1, forcing="imposed"):
+    """Where a case's run goes: ROOT/out/wave (or root)/case<case>_<size>[_computed][_free][_dt<f>][_s<seed>]
+    (no _s for the packing of seed 1; _free: the floating floe, wave.in -var forcing free)."""
+    return os.path.join(root or os.path.join(ROOT, "out", "wave"), "case%s_%s%s%s%s%s" % (
+        case, size, "_computed" if transmission == "computed" else "", "_free" if forcing == "free" else "",
+        "_dt%g" % dt_factor if dt_factor != 1 else "", "_s%d" % seed if seed != 1 else ""))
 
 
 # the results whose spread over packings run-wave --seeds and run-table --seeds report
@@ -172,9 +172,9 @@ def ensemble(results, keys=ENSEMBLE_KEYS):
     return out
 
 
-def ensemble_path(case, size, transmission, root, seeds):
+def ensemble_path(case, size, transmission, root, seeds, forcing="imposed"):
     """Where run-wave --seeds and run-table --seeds put a case's ensemble (JSON)."""
-    return run_dir(case, size, transmission, root) + "_seeds%d-%d.json" % (seeds[0], seeds[-1])
+    return run_dir(case, size, transmission, root, forcing=forcing) + "_seeds%d-%d.json" % (seeds[0], seeds[-1])
 
 
 def spread(e, key, fmt="%.4f"):
@@ -416,6 +416,13 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
            "fragment_length_median_multi": float(np.median(lengths[atoms > 1])) if (atoms > 1).any() else 0.0,
            "largest_fragment_atoms": int(atoms.max()), "largest_fragment_length": float(lengths.max()),
            "dt_over_dt_crit": max(ratio) if ratio else None, "loop_s": sum(t for t, _ in loops), "wall_s": wall}
+    wave = os.path.join(run, "wave.txt")
+    if os.path.exists(wave):   # the free floe: the energy of ice and water from tau = 0 to the end
+        w = ic.read_table(wave, 4, "rows 'tau a_cos a_sin wave_energy'")
+        res.update({"forcing": "free", "wave_energy_start_J": float(w[0, 3]), "wave_energy_end_J": float(w[-1, 3]),
+                    "wave_energy_kept": float(w[-1, 3] / w[0, 3]) if w[0, 3] else None})
+    else:
+        res["forcing"] = "imposed"
     if energy:   # the deck's energy balance: E, the work W of the imposed motion, released by breaks,
         # dissipated by the contacts, residual
         e, w, b, d, r = (float(v) for v in energy[-1])

@@ -1,7 +1,7 @@
 /* LIGGGHTS-ICE: fix ice/water (see fix_ice_water.h and src/ice_water_columns.h).
 
    fix ID group ice/water H rho_w [gravity g] [columns N|auto] [thickness W] [reference FIXID]
-                                  [tolerance t] [start travelling|standing A k omega T]
+                                  [tolerance t] [start travelling|standing A k omega T | start modes FILE T]
 
    The floe (x along it, periodic with length L; y up) is cut into N columns of width L/N by
    the atoms' reference x (their x when the water was at rest, kept by a fix store/state), so a
@@ -22,10 +22,13 @@
        r(s) = (1 - cos(pi s / T)) / 2,
    (their accelerations prescribed: the same sharing, with a_c = W_c''(s)) while the atoms move
    freely about their column's mean, so the floe takes its own bent shape; at s = T the columns
-   hold u = A cos(k x) and v = A omega sin(k x) (standing: 0) and the water takes over. */
+   hold u = A cos(k x) and v = A omega sin(k x) (standing: 0) and the water takes over.
+   'start modes FILE T' drives a sum of such travelling waves, A_n cos(k_n x - omega_n (s - T)
+   + phase_n), one per line 'A k omega phase' of FILE (an irregular sea: scripts/jonswap). */
 
 #include "fix_ice_water.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -47,13 +50,11 @@ using namespace FixConst;
 namespace {
 const char *const CMD = "fix ice/water";
 const int MAX_ITER = 200;
-enum { NONE, TRAVELLING, STANDING };
 }
 
 FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), gravity(9.81), thickness(0.0), tolerance(1e-12), ncolumns_asked(0), id_ref(NULL),
-  start_mode(NONE), start_A(0.0), start_k(0.0), start_omega(0.0), start_T(0.0), origin(update->ntimestep),
-  own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), iterations(0), energy_step(-1)
+  Fix(lmp, narg, arg), gravity(9.81), thickness(0.0), tolerance(1e-12), ncolumns_asked(0), start_T(0.0),
+  origin(update->ntimestep), id_ref(NULL), own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), iterations(0), energy_step(-1)
 {
   if (narg < 5)
     error->all(FLERR, "Illegal fix ice/water command: expected 'fix ID group ice/water H rho_w [gravity g] "
@@ -69,23 +70,32 @@ FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
         strcmp(key, "tolerance") && strcmp(key, "start"))
       ice_unknown_keyword(error, CMD, key, "gravity, columns, thickness, reference, tolerance, start");
     ice_need_value(error, CMD, iarg, narg, arg);
+    const char *value = arg[iarg + 1];
+    if (!strcmp(key, "start") && !strcmp(value, "modes")) {
+      if (iarg + 3 >= narg)
+        error->all(FLERR, "Illegal fix ice/water command: 'start modes' needs 2 values: FILE T");
+      start_T = ice_number(error, CMD, "start T", arg[iarg + 3]);
+      if (start_T <= 0.0) error->all(FLERR, "Illegal fix ice/water command: 'start' needs T > 0");
+      read_modes(arg[iarg + 2]);
+      iarg += 2;
+      continue;
+    }
     if (!strcmp(key, "start")) {
+      if (strcmp(value, "travelling") && strcmp(value, "standing"))
+        error->all(FLERR, ("Illegal fix ice/water command: 'start' takes travelling, standing or modes, got '" +
+                           std::string(value) + "'").c_str());
       if (iarg + 5 >= narg)
         error->all(FLERR, "Illegal fix ice/water command: 'start' needs 5 values: travelling|standing A k omega T");
-      if (strcmp(arg[iarg + 1], "travelling") && strcmp(arg[iarg + 1], "standing"))
-        error->all(FLERR, ("Illegal fix ice/water command: 'start' takes travelling or standing, got '" +
-                           std::string(arg[iarg + 1]) + "'").c_str());
-      start_mode = strcmp(arg[iarg + 1], "travelling") ? STANDING : TRAVELLING;
-      start_A = ice_number(error, CMD, "start A", arg[iarg + 2]);
-      start_k = ice_number(error, CMD, "start k", arg[iarg + 3]);
-      start_omega = ice_number(error, CMD, "start omega", arg[iarg + 4]);
+      Mode m = {ice_number(error, CMD, "start A", arg[iarg + 2]), ice_number(error, CMD, "start k", arg[iarg + 3]),
+                ice_number(error, CMD, "start omega", arg[iarg + 4]), 0.0};
       start_T = ice_number(error, CMD, "start T", arg[iarg + 5]);
-      if (start_A <= 0.0 || start_k <= 0.0 || start_omega < 0.0 || start_T <= 0.0)
+      if (m.A <= 0.0 || m.k <= 0.0 || m.omega < 0.0 || start_T <= 0.0)
         error->all(FLERR, "Illegal fix ice/water command: 'start' needs A > 0, k > 0, omega >= 0 and T > 0");
+      if (!strcmp(value, "standing")) m.omega = 0.0;   // no travel: u = A r(s) cos(k x)
+      modes.assign(1, m);
       iarg += 4;
       continue;
     }
-    const char *value = arg[iarg + 1];
     if (!strcmp(key, "gravity")) {
       gravity = ice_number(error, CMD, "gravity", value);
       if (gravity < 0.0) error->all(FLERR, "Illegal fix ice/water command: 'gravity' must be >= 0");
@@ -214,6 +224,14 @@ void FixIceWater::build_columns()
     }
   columns->set_masses(mass);
   sums.assign(2 * n, 0.0);
+  mode_cos.resize(modes.size() * n);
+  mode_sin.resize(modes.size() * n);
+  for (size_t j = 0; j < modes.size(); j++)
+    for (int c = 0; c < n; c++) {
+      const double phase = modes[j].k * (xlo + (c + 0.5) * width) + modes[j].phase;
+      mode_cos[j * n + c] = std::cos(phase);
+      mode_sin[j * n + c] = std::sin(phase);
+    }
 }
 
 void FixIceWater::setup(int vflag)
@@ -242,7 +260,7 @@ void FixIceWater::post_force(int)
   for (int c = 0; c < n; c++) local[c] = sums[c] - G * sums[n + c] / mass[c];
   local.resize(n);
   if (driving()) {   // the start: the columns' accelerations are prescribed
-    for (int c = 0; c < n; c++) accel[c] = driven_accel(c);
+    driven_accel(accel);
     iterations = 0;
   } else {
     iterations = columns->solve(local, accel, tolerance, MAX_ITER);
@@ -258,17 +276,70 @@ void FixIceWater::post_force(int)
 
 bool FixIceWater::driving() const
 {
-  return start_mode != NONE && (update->ntimestep - origin) * update->dt < start_T;
+  return !modes.empty() && (update->ntimestep - origin) * update->dt < start_T;
 }
 
-// W_c''(s) of the start (see the top of the file), s the time since the fix was defined
-double FixIceWater::driven_accel(int c) const
+// W_c''(s) of the start (see the top of the file), s the time since the fix was defined: per mode
+// A [(r'' - r w^2) cos(p - w tau) + 2 r' w sin(p - w tau)], p = k x_c + phase, tau = s - T, with
+// cos(p - w tau) and sin(p - w tau) from the columns' cos p, sin p and two values per mode
+void FixIceWater::driven_accel(std::vector<double> &a) const
 {
+  const int n = columns->size();
   const double s = (update->ntimestep - origin) * update->dt, q = M_PI / start_T;
   const double r = 0.5 * (1.0 - std::cos(q * s)), dr = 0.5 * q * std::sin(q * s), ddr = 0.5 * q * q * std::cos(q * s);
-  const double w = start_mode == TRAVELLING ? start_omega : 0.0;
-  const double phase = start_k * (xlo + (c + 0.5) * width) - w * (s - start_T);
-  return start_A * ((ddr - r * w * w) * std::cos(phase) + 2.0 * dr * w * std::sin(phase));
+  std::fill(a.begin(), a.end(), 0.0);
+  for (size_t j = 0; j < modes.size(); j++) {
+    const Mode &m = modes[j];
+    const double ct = std::cos(m.omega * (s - start_T)), st = std::sin(m.omega * (s - start_T));
+    const double ac = m.A * (ddr - r * m.omega * m.omega), as = 2.0 * m.A * dr * m.omega;
+    const double *C = &mode_cos[j * n], *S = &mode_sin[j * n];
+    for (int c = 0; c < n; c++) {
+      const double cosine = C[c] * ct + S[c] * st, sine = S[c] * ct - C[c] * st;   // of p - omega tau
+      a[c] += ac * cosine + as * sine;
+    }
+  }
+}
+
+// the start's waves from FILE, one 'A k omega phase' per line ('#' comments), read on rank 0;
+// each k a multiple of 2 pi / L so that the wave is periodic on the floe
+void FixIceWater::read_modes(const char *file)
+{
+  std::vector<double> values;
+  std::string problem;
+  if (comm->me == 0) {
+    FILE *fp = fopen(file, "r");
+    if (!fp) problem = "cannot open it";
+    char line[1024];
+    for (int lineno = 1; fp && problem.empty() && fgets(line, sizeof(line), fp); lineno++) {
+      char *hash = strchr(line, '#');
+      if (hash) *hash = '\0';
+      double v[4];
+      char extra;
+      const int got = sscanf(line, "%lf %lf %lf %lf %c", &v[0], &v[1], &v[2], &v[3], &extra);
+      if (got == EOF || got == -1) continue;
+      const double turns = v[1] * domain->xprd / (2.0 * M_PI);
+      if (got != 4 || !(v[0] >= 0.0) || !(v[1] > 0.0) || !(v[2] >= 0.0) || !std::isfinite(v[3]))
+        problem = "line " + std::to_string(lineno) + " is not 'A k omega phase' with A >= 0, k > 0, omega >= 0";
+      else if (std::fabs(turns - std::round(turns)) > 1e-6 * std::fmax(1.0, turns))
+        problem = "line " + std::to_string(lineno) + ": k is not a multiple of 2 pi / L (L = the box's x length)";
+      else
+        values.insert(values.end(), v, v + 4);
+    }
+    if (fp) fclose(fp);
+    if (problem.empty() && values.empty()) problem = "it holds no mode";
+  }
+  int bad = !problem.empty(), count = values.size();
+  MPI_Bcast(&bad, 1, MPI_INT, 0, world);
+  if (bad) {
+    if (comm->me == 0)
+      error->one(FLERR, ("Illegal fix ice/water command: start modes file '" + std::string(file) + "': " + problem).c_str());
+    MPI_Barrier(world);
+  }
+  MPI_Bcast(&count, 1, MPI_INT, 0, world);
+  values.resize(count);
+  MPI_Bcast(values.data(), count, MPI_DOUBLE, 0, world);
+  modes.clear();
+  for (int i = 0; i < count; i += 4) modes.push_back({values[i], values[i + 1], values[i + 2], values[i + 3]});
 }
 
 // the water's energies and the largest horizontal drift from the reference, once per step

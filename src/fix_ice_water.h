@@ -36,8 +36,10 @@ class FixIceWater : public Fix {
  private:
   double depth, density, gravity, thickness, tolerance;
   int ncolumns_asked;            // 0: 2 mean diameters wide
-  int start_mode;                // NONE, TRAVELLING or STANDING: the columns driven into a wave first
-  double start_A, start_k, start_omega, start_T;
+  struct Mode { double A, k, omega, phase; };   // A cos(k x - omega (s - T) + phase)
+  std::vector<Mode> modes;       // the start's waves (none: no start)
+  double start_T;                // its duration
+  std::vector<double> mode_cos, mode_sin;   // per mode and column: cos, sin (k x_c + phase)
   bigint origin;                 // step at which the fix was defined (the start begins)
   char *id_ref;                  // fix store/state with the reference x y (the water at rest)
   bool own_ref;                  // made by this fix
@@ -54,7 +56,8 @@ class FixIceWater : public Fix {
 
   int column_of(double xref) const;
   bool driving() const;
-  double driven_accel(int c) const;
+  void read_modes(const char *file);
+  void driven_accel(std::vector<double> &a) const;
   void build_columns();
   void energies();
 };
@@ -75,7 +78,8 @@ E: Fix ice/water: ...
 
 E: Illegal fix ice/water command: ... start ...
 
-'start travelling|standing A k omega T': A > 0, k > 0, omega >= 0, T > 0.
+'start travelling|standing A k omega T' (A > 0, k > 0, omega >= 0, T > 0) or 'start modes FILE T'
+(FILE: lines 'A k omega phase', k a multiple of 2 pi / L).
 
 E: Fix ice/water: ...
 

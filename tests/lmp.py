@@ -60,6 +60,16 @@ def make_packing(path, width, height, seed, layers=1):
     return path
 
 
+def data_box(path):
+    """The box lengths (x, y, z) of a data file's header."""
+    lengths = {}
+    for line in open(path):
+        w = line.split()
+        if len(w) == 4 and w[2][1:] == "lo" and w[3][1:] == "hi":
+            lengths[w[2][0]] = float(w[1]) - float(w[0])
+    return lengths["x"], lengths["y"], lengths["z"]
+
+
 def data_atoms(path):
     """The Atoms section of a data file as rows of numbers (id type x y z diameter density mol)."""
     lines = open(path).read().split("Atoms")[1].splitlines()

@@ -13,7 +13,12 @@ energy: the same wave over 10 periods with the water (rho_w = 1025) and without 
         the water's energy exchanges with the ice's (it holds more than a third of it at times),
         and the total ice + water drifts no more than the dry floe's own (the contacts' and the
         time step's, below 0.5 % over 10 periods): the water adds no drift of its own (its own
-        conservation, 1e-5 over 20 periods, is in tests/unit/test_ice_water_columns.cpp)."""
+        conservation, 1e-5 over 20 periods, is in tests/unit/test_ice_water_columns.cpp).
+sea:    'start modes FILE' (the irregular sea of scripts/jonswap): a file holding the travelling
+        wave's one mode gives the same run as 'start travelling' to round-off; two modes (k2 and
+        2 k2, phase 0.7 on the first) start as their sum: just after tau = 0 the amplitude on
+        cos(k2 x) and sin(k2 x) is A (cos, -sin)(0.7 - omega t) within 2 % of A; a mode whose k is not a multiple
+        of 2 pi/L, and a missing file, stop the deck naming the file and the line."""
 import math
 import os
 import sys
@@ -61,5 +66,35 @@ elif mode == "energy":
     lmp.check(share > 0.3, "the water holds up to %.2f of the wave's energy" % share)
     lmp.check(drift_dry < 5e-3 and drift_wet < drift_dry + 1e-4,
               "ice + water drift %.3g of their energy over 10 periods, the dry floe %.3g" % (drift_wet, drift_dry))
+elif mode == "sea":
+    length = lmp.data_box(spec)[0]
+    k = 2 * math.pi / length
+    one = os.path.join(OUT, "one_mode.txt")
+    with open(one, "w") as f:
+        f.write("# the travelling start as a modes file\n%r %r 90 0\n" % (0.001, k))
+    ref, mod = wave("travelling", tau_end=1), wave("one_mode", tau_end=1, start="modes", sea=one)
+    early = ref[:, 0] <= 0.5   # as for the ranks: round-off stays round-off until the contacts amplify it
+    diff = np.abs(ref[early, 1:3] - mod[early, 1:3]).max() / 0.001
+    lmp.check(ref.shape == mod.shape and diff < 1e-9,
+              "one mode from a file = start travelling to %.2g A2 (k written to 16 digits)" % diff)
+    two = os.path.join(OUT, "two_modes.txt")
+    with open(two, "w") as f:
+        f.write("%r %r 90 0.7\n%r %r 250 0\n" % (0.001, k, 0.0005, 2 * k))
+    sea = wave("two_modes", tau_end=1, start="modes", sea=two)
+    # the first row, t1 after the start (tau = 2 t omega / 2 pi with the deck's omega 90): the k2
+    # mode has travelled by 90 t1: A (cos(0.7 - 90 t1), -sin(0.7 - 90 t1))
+    t1 = sea[0, 0] * math.pi / 90
+    got, want = sea[0, 1:3], 0.001 * np.array([math.cos(0.7 - 90 * t1), -math.sin(0.7 - 90 * t1)])
+    lmp.check(np.abs(got - want).max() < 0.02 * 0.001, "two modes: at t = %.2g s the k2 amplitude is (%.4g, %.4g) "
+              "mm, A (cos, -sin)(0.7 - omega t) = (%.4g, %.4g) mm" % (t1, got[0] * 1e3, got[1] * 1e3, want[0] * 1e3,
+                                                                   want[1] * 1e3))
+    bad = os.path.join(OUT, "bad_modes.txt")
+    with open(bad, "w") as f:
+        f.write("0.001 %r 90 0\n0.001 %r 90 0\n" % (k, 1.5 * k))
+    for path, expect in ((bad, "line 2: k is not a multiple of 2 pi / L"), (bad + ".missing", "cannot open it")):
+        rc, text = lmp.run("input/wave/wave.in", {"specimen": spec, "out": os.path.join(OUT, "bad"), "A2": 0.001,
+                                                  "forcing": "free", "start": "modes", "sea": path}, check=False)
+        lmp.check(rc != 0 and expect in text and os.path.basename(path) in text,
+                  "start modes %s stops with: %s" % (os.path.basename(path), expect))
 else:
-    sys.exit("usage: test_free_wave.py still|ranks|energy")
+    sys.exit("usage: test_free_wave.py still|ranks|energy|sea")
