@@ -18,9 +18,15 @@ sea:    'start modes FILE' (the irregular sea of scripts/jonswap): a file holdin
         wave's one mode gives the same run as 'start travelling' to round-off; two modes (k2 and
         2 k2, phase 0.7 on the first) start as their sum: just after tau = 0 the amplitude on
         cos(k2 x) and sin(k2 x) is A (cos, -sin)(0.7 - omega t) within 2 % of A; a mode whose k is not a multiple
-        of 2 pi/L, and a missing file, stop the deck naming the file and the line."""
+        of 2 pi/L, and a missing file, stop the deck naming the file and the line.
+restart: the free wave to tau = 1 with a restart file at its end, continued one frame by
+        tests/decks/free_resume.in: the ice's and the water's energy at the end equal those of the
+        uninterrupted run to tau = 2 to 1e-7 (the restarted engine sums in another order and the
+        contacts amplify that round-off over the 2800 steps, as in test energy_balance; a water
+        that lost its start's clock or its reference positions would be off by order 1)."""
 import math
 import os
+import re
 import sys
 import numpy as np
 import lmp
@@ -96,5 +102,24 @@ elif mode == "sea":
                                                   "forcing": "free", "start": "modes", "sea": path}, check=False)
         lmp.check(rc != 0 and expect in text and os.path.basename(path) in text,
                   "start modes %s stops with: %s" % (os.path.basename(path), expect))
+elif mode == "restart":
+    lines = open(os.path.join(lmp.ROOT, "input", "wave", "wave.in")).read().splitlines()
+    part = os.path.join(OUT, "wave_then_restart.in")
+    with open(part, "w") as f:
+        f.write("\n".join(lines + ["write_restart ${out}/end.restart"]) + "\n")
+    common = {"specimen": spec, "A2": 0.001, "omega": 90, "ramp": 0.05, "frames": 1, "forcing": "free",
+              "friction": 0}
+    lmp.run(part, dict(common, out=os.path.join(OUT, "part"), tau_end=1))
+    _, whole = lmp.run("input/wave/wave.in", dict(common, out=os.path.join(OUT, "whole"), tau_end=2))
+    nframe = math.ceil(math.pi / 90 / 1 / 1.24e-5)
+    _, resumed = lmp.run("tests/decks/free_resume.in", {"restart_file": os.path.join(OUT, "part", "end.restart"),
+                         "out": os.path.join(OUT, "resumed"), "steps": nframe, "friction": 0})
+    e_whole, w_whole = (float(v) for v in re.findall(
+        r"kinetic \+ rotational \+ bonds \+ contacts = (\S+) J .*water (\S+) J, work", whole)[-1])
+    c_whole = float(re.findall(r"contacts (\S+)\), water", whole)[-1])
+    e_res, w_res = (float(v) for v in re.findall(r"resume: energy (\S+) J, water (\S+) J", resumed)[-1])
+    lmp.check(abs(e_res + c_whole - e_whole) < 1e-7 * e_whole and abs(w_res - w_whole) < 1e-7 * w_whole,
+              "restart: ice %.12e J (+ contacts %.2e), water %.12e J against the whole run's %.12e, %.12e J"
+              % (e_res, c_whole, w_res, e_whole, w_whole))
 else:
-    sys.exit("usage: test_free_wave.py still|ranks|energy|sea")
+    sys.exit("usage: test_free_wave.py still|ranks|energy|sea|restart")
