@@ -50,6 +50,21 @@ using namespace FixConst;
 namespace {
 const char *const CMD = "fix ice/water";
 const int MAX_ITER = 200;
+
+// the 5-smooth number (2^a 3^b 5^c) nearest to n: a size FFTW transforms fast (a large prime
+// factor, e.g. 524 = 4 x 131, costs it several times as much)
+int smooth_size(int n)
+{
+  auto smooth = [](int m) {
+    for (int p : {2, 3, 5})
+      while (m % p == 0) m /= p;
+    return m == 1;
+  };
+  for (int d = 0;; d++) {
+    if (n - d >= 2 && smooth(n - d)) return n - d;
+    if (smooth(n + d)) return n + d;
+  }
+}
 }
 
 FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
@@ -199,7 +214,7 @@ void FixIceWater::build_columns()
     }
   MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
   if (total[0] == 0.0) error->all(FLERR, "Fix ice/water: its group has no atoms");
-  const int n = ncolumns_asked ? ncolumns_asked : static_cast<int>(domain->xprd / (2.0 * total[1] / total[0]));
+  const int n = ncolumns_asked ? ncolumns_asked : smooth_size(static_cast<int>(domain->xprd / (2.0 * total[1] / total[0])));
   if (n < 2) error->all(FLERR, "Fix ice/water: the floe is shorter than 2 columns of 2 mean diameters; set 'columns'");
   const double area = domain->xprd / n * (thickness > 0.0 ? thickness : domain->zprd);
   if (!columns || columns->size() != n || length != domain->xprd) {
