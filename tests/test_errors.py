@@ -102,7 +102,7 @@ CASES = [
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025 tide 2",
      "unknown keyword 'tide' (allowed: gravity, columns, thickness, reference, tolerance, start)"),
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025 start sloshing 1 0.3 20 0.1",
-     "'start' takes travelling or standing, got 'sloshing'"),
+     "'start' takes travelling, standing or modes, got 'sloshing'"),
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025 start standing 1 0.3 20",
      "'start' needs 5 values: travelling|standing A k omega T"),
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025", "Fix ice/water needs a periodic x boundary"),

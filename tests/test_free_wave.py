@@ -21,9 +21,10 @@ sea:    'start modes FILE' (the irregular sea of scripts/jonswap): a file holdin
         of 2 pi/L, and a missing file, stop the deck naming the file and the line.
 restart: the free wave to tau = 1 with a restart file at its end, continued one frame by
         tests/decks/free_resume.in: the ice's and the water's energy at the end equal those of the
-        uninterrupted run to tau = 2 to 1e-7 (the restarted engine sums in another order and the
-        contacts amplify that round-off over the 2800 steps, as in test energy_balance; a water
-        that lost its start's clock or its reference positions would be off by order 1)."""
+        uninterrupted run to tau = 2 to 1e-6 (the restarted engine sums in another order and the
+        contacts amplify that round-off over the 2800 steps to 1e-8-1e-7, as in test
+        energy_balance; a water that lost its start's clock or its reference positions would be
+        off by order 1)."""
 import math
 import os
 import re
@@ -118,7 +119,7 @@ elif mode == "restart":
         r"kinetic \+ rotational \+ bonds \+ contacts = (\S+) J .*water (\S+) J, work", whole)[-1])
     c_whole = float(re.findall(r"contacts (\S+)\), water", whole)[-1])
     e_res, w_res = (float(v) for v in re.findall(r"resume: energy (\S+) J, water (\S+) J", resumed)[-1])
-    lmp.check(abs(e_res + c_whole - e_whole) < 1e-7 * e_whole and abs(w_res - w_whole) < 1e-7 * w_whole,
+    lmp.check(abs(e_res + c_whole - e_whole) < 1e-6 * e_whole and abs(w_res - w_whole) < 1e-6 * w_whole,
               "restart: ice %.12e J (+ contacts %.2e), water %.12e J against the whole run's %.12e, %.12e J"
               % (e_res, c_whole, w_res, e_whole, w_whole))
 else:
