@@ -73,7 +73,8 @@ FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
 {
   if (narg < 5)
     error->all(FLERR, "Illegal fix ice/water command: expected 'fix ID group ice/water H rho_w [gravity g] "
-               "[columns N|auto] [thickness W] [reference FIXID] [tolerance t]'");
+               "[columns N|auto] [thickness W] [reference FIXID] [tolerance t] [start travelling|standing A k "
+               "omega T | start modes FILE T]'");
   depth = ice_number(error, CMD, "H", arg[3]);
   density = ice_number(error, CMD, "rho_w", arg[4]);
   if (depth <= 0.0 || density <= 0.0)
@@ -238,7 +239,10 @@ void FixIceWater::build_columns()
       error->all(FLERR, msg);
     }
   columns->set_masses(mass);
+  partial.assign(2 * n, 0.0);
   sums.assign(2 * n, 0.0);
+  rhs.assign(n, 0.0);
+  share.assign(n, 0.0);
   mode_cos.resize(modes.size() * n);
   mode_sin.resize(modes.size() * n);
   for (size_t j = 0; j < modes.size(); j++)
@@ -256,37 +260,49 @@ void FixIceWater::setup(int vflag)
   post_force(vflag);
 }
 
+// per column c: out[c] = the sum of first(i) and out[n + c] that of second(i) over the group's
+// atoms in c, over all ranks; where[i] = the column of local atom i
+template <class First, class Second>
+void FixIceWater::column_totals(First first, Second second, std::vector<double> &out)
+{
+  double **xref = ref->array_atom;
+  int *mask = atom->mask;
+  const int nlocal = atom->nlocal, n = columns->size();
+  std::fill(partial.begin(), partial.end(), 0.0);
+  where.resize(nlocal);
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const int c = where[i] = column_of(xref[i][0]);
+    partial[c] += first(i);
+    partial[n + c] += second(i);
+  }
+  MPI_Allreduce(partial.data(), out.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
+}
+
 void FixIceWater::post_force(int)
 {
   double **x = atom->x, **f = atom->f, *rmass = atom->rmass, **xref = ref->array_atom;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal, n = columns->size();
-  std::vector<double> local(2 * n, 0.0);
-  where.resize(nlocal);
-  for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const int c = where[i] = column_of(xref[i][0]);
-    local[c] += f[i][1];
-    local[n + c] += rmass[i] * (x[i][1] - xref[i][1]);
-  }
-  MPI_Allreduce(local.data(), sums.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
-  // rhs = F - G W into local[0..n)
+  column_totals([&](int i) { return f[i][1]; }, [&](int i) { return rmass[i] * (x[i][1] - xref[i][1]); }, sums);
   const double G = columns->stiffness();
-  for (int c = 0; c < n; c++) local[c] = sums[c] - G * sums[n + c] / mass[c];
-  local.resize(n);
+  for (int c = 0; c < n; c++) rhs[c] = sums[c] - G * sums[n + c] / mass[c];   // F - G W
   if (driving()) {   // the start: the columns' accelerations are prescribed
     driven_accel(accel);
     iterations = 0;
   } else {
-    iterations = columns->solve(local, accel, tolerance, MAX_ITER);
+    iterations = columns->solve(rhs, accel, tolerance, MAX_ITER);
   }
-  if (iterations < 0)
-    error->all(FLERR, "Fix ice/water: the added-mass solve did not converge in 200 iterations (the columns' "
-               "masses differ too much: use fewer columns)");
+  if (iterations < 0) {
+    char msg[192];
+    snprintf(msg, sizeof(msg), "Fix ice/water: the added-mass solve did not converge in %d iterations (the columns' "
+             "masses differ too much: use fewer columns)", MAX_ITER);
+    error->all(FLERR, msg);
+  }
   // each atom's share of its column's water force P_c = M_c a_c - F_c
-  for (int c = 0; c < n; c++) local[c] = accel[c] - sums[c] / mass[c];
+  for (int c = 0; c < n; c++) share[c] = accel[c] - sums[c] / mass[c];
   for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) f[i][1] += rmass[i] * local[where[i]];
+    if (mask[i] & groupbit) f[i][1] += rmass[i] * share[where[i]];
 }
 
 bool FixIceWater::driving() const
@@ -365,18 +381,16 @@ void FixIceWater::energies()
   double **x = atom->x, **v = atom->v, *rmass = atom->rmass, **xref = ref->array_atom;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal, n = columns->size();
-  std::vector<double> local(2 * n, 0.0), all(2 * n);
+  std::vector<double> all(2 * n);
+  column_totals([&](int i) { return rmass[i] * (x[i][1] - xref[i][1]); }, [&](int i) { return rmass[i] * v[i][1]; },
+                all);
   double drift = 0.0, drift_all;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const int c = column_of(xref[i][0]);
-    local[c] += rmass[i] * (x[i][1] - xref[i][1]);
-    local[n + c] += rmass[i] * v[i][1];
     double dx = std::fabs(x[i][0] - xref[i][0]);
     dx = std::fmod(dx, length);
     drift = std::fmax(drift, std::fmin(dx, length - dx));
   }
-  MPI_Allreduce(local.data(), all.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&drift, &drift_all, 1, MPI_DOUBLE, MPI_MAX, world);
   std::vector<double> W(n), V(n);
   for (int c = 0; c < n; c++) {

@@ -48,13 +48,17 @@ class FixIceWater : public Fix {
   double length, xlo, width;     // the periodic length, its start, a column's width
   std::vector<double> mass;      // per column
   std::vector<double> accel;     // the columns' accelerations of the last solve (the next start)
-  std::vector<double> sums;      // per column: force, m (y - y_ref) (or m v_y); reduced over ranks
+  std::vector<double> partial;   // per column, this rank's share of two sums (column_totals)
+  std::vector<double> sums;      // per column: force, m (y - y_ref), over all ranks (post_force)
+  std::vector<double> rhs, share;   // per column: F - G W; a_c - F_c / M_c (post_force)
   std::vector<int> where;        // per local atom: its column
   int iterations;                // of the last solve
   bigint energy_step;            // step of the cached energies
   double energy[3];              // potential, kinetic, drift / width
 
   int column_of(double xref) const;
+  template <class First, class Second>
+  void column_totals(First first, Second second, std::vector<double> &out);
   bool driving() const;
   void read_modes(const char *file);
   void driven_accel(std::vector<double> &a) const;
