@@ -389,6 +389,7 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
     loops = [(float(t), int(n)) for t, n in re.findall(r"^Loop time of (\S+) on \d+ procs for \d+ steps with (\d+) atoms",
                                                     log, re.M)]
     ratio = [float(v) for v in re.findall(r"dt/dt_crit = (\S+):", log)]
+    closed = [float(v) for v in re.findall(r"dt/dt_closed = (\S+) ", log)]
     energy = re.findall(r"^wave: energy balance: kinetic \+ rotational \+ bonds \+ contacts = (\S+) J .*work of the "
                         r"imposed motion (\S+) J, released by broken bonds (\S+) J, dissipated by the contacts (\S+) J; "
                         r"residual (\S+) J", log, re.M)
@@ -426,7 +427,8 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
            "fragment_length_per_atom": float((lengths * atoms).sum() / atoms.sum()),
            "fragment_length_median_multi": float(np.median(lengths[atoms > 1])) if (atoms > 1).any() else 0.0,
            "largest_fragment_atoms": int(atoms.max()), "largest_fragment_length": float(lengths.max()),
-           "dt_over_dt_crit": max(ratio) if ratio else None, "loop_s": sum(t for t, _ in loops), "wall_s": wall}
+           "dt_over_dt_crit": max(ratio) if ratio else None,
+           "dt_over_dt_closed": max(closed) if closed else None, "loop_s": sum(t for t, _ in loops), "wall_s": wall}
     wave = os.path.join(run, "wave.txt")
     if os.path.exists(wave):   # the free floe: the energy of ice and water from tau = 0 to the end
         w = ic.read_table(wave, 4, "rows 'tau a_cos a_sin wave_energy'")

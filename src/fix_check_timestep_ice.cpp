@@ -1,7 +1,7 @@
 /* LIGGGHTS-ICE: fix check/timestep/ice (see fix_check_timestep_ice.h).
 
    fix ID group check/timestep/ice [fraction f] [action warn|error] [every N]
-                                   [contact Kn Ks] [iterations N]
+                                   [contact Kn Ks] [iterations N] [closed f|none]
    Velocity Verlet is stable while dt < 2 / omega_max, omega_max^2 the largest eigenvalue of
    M^-1/2 K M^-1/2: K the stiffness of all intact bonds (normal, shear at the contact point,
    bending, twisting; IceBond::linear_response) plus the contact springs Kn, Ks of every pair
@@ -9,8 +9,12 @@
    is found by power iteration over the bond network, on any number of ranks. A sphere without
    bonds (a rattler) is free to close a contact it does not touch yet: each one's stiffest
    contact within the neighbor skin gives a second bound, the two-body oscillation of that
-   spring. Reported at setup (and every N steps): dt, dt_crit, dt/dt_crit; global vector
-   [dt_crit, dt/dt_crit]. */
+   spring. A bonded pair closes its contact as soon as its bond is compressed by the gap it was
+   created across, so a vibrating floe keeps switching contact springs on and off in parallel
+   with its bonds: the same eigenvalue with the contacts of every pair closer than the largest
+   such gap gives dt_closed, the bound of the compressed packing. Reported at setup (and every N
+   steps): dt, dt_crit, dt/dt_crit, dt_closed; global vector [dt_crit, dt/dt_crit, dt_closed,
+   dt/dt_closed]. */
 
 #include "fix_check_timestep_ice.h"
 
@@ -40,8 +44,8 @@ using namespace IceBond;
 static const double SAFE_FRACTION = 0.8;
 
 FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), fraction(1.0), stop(false), every(0), maxiter(200), bond(NULL),
-  kcn(-1.0), kcs(-1.0), dt_crit(0.0), lambda(0.0), nmax(0), s(NULL), u(NULL), y(NULL), comm_src(NULL)
+  Fix(lmp, narg, arg), fraction(1.0), closed(0.0), stop(false), every(0), maxiter(200), bond(NULL),
+  kcn(-1.0), kcs(-1.0), dt_crit(0.0), lambda(0.0), dt_closed(0.0), closing_gap(0.0), nmax(0), s(NULL), u(NULL), y(NULL), comm_src(NULL)
 {
   for (int iarg = 3; iarg < narg; iarg += 2) {
     const char *key = arg[iarg];
@@ -60,6 +64,13 @@ FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
     } else if (strcmp(key, "iterations") == 0) {
       maxiter = ice_integer(error, "fix check/timestep/ice", "iterations", arg[iarg + 1]);
       if (maxiter < 10) error->all(FLERR, "Illegal fix check/timestep/ice command: 'iterations' must be >= 10");
+    } else if (strcmp(key, "closed") == 0) {
+      if (strcmp(arg[iarg + 1], "none") == 0) closed = 0.0;
+      else {
+        closed = ice_number(error, "fix check/timestep/ice", "closed", arg[iarg + 1]);
+        if (closed <= 0.0 || closed > 1.0)
+          error->all(FLERR, "Illegal fix check/timestep/ice command: 'closed' must be 'none' or lie in (0, 1]");
+      }
     } else if (strcmp(key, "contact") == 0) {
       if (iarg + 2 >= narg) error->all(FLERR, "Illegal fix check/timestep/ice command: 'contact' needs Kn and Ks");
       kcn = ice_number(error, "fix check/timestep/ice", "contact Kn", arg[iarg + 1]);
@@ -68,11 +79,11 @@ FixCheckTimestepIce::FixCheckTimestepIce(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, "Illegal fix check/timestep/ice command: contact stiffnesses must be >= 0");
       iarg++;
     } else {
-      ice_unknown_keyword(error, "fix check/timestep/ice", key, "fraction, action, every, contact, iterations");
+      ice_unknown_keyword(error, "fix check/timestep/ice", key, "fraction, action, every, contact, iterations, closed");
     }
   }
   vector_flag = 1;
-  size_vector = 2;
+  size_vector = 4;
   global_freq = 1;
   extvector = 0;
   comm_forward = comm_reverse = 6;
@@ -117,41 +128,69 @@ void FixCheckTimestepIce::end_of_step()
 
 void FixCheckTimestepIce::check()
 {
-  lambda = estimate();
+  lambda = estimate(0.0);
   const double lambda_free = estimate_unbonded();
   const bool free_binds = lambda_free > lambda;
   const double lam = free_binds ? lambda_free : lambda;
   dt_crit = lam > 0.0 ? 2.0 / std::sqrt(lam) : 0.0;
   const double ratio = dt_crit > 0.0 ? update->dt / dt_crit : 0.0;
+  closing_gap = find_closing_gap();
+  const double lam_closed = std::max(lam, kcn > 0.0 || kcs > 0.0 ? estimate(closing_gap) : 0.0);
+  dt_closed = lam_closed > 0.0 ? 2.0 / std::sqrt(lam_closed) : 0.0;
+  const double ratio_closed = dt_closed > 0.0 ? update->dt / dt_closed : 0.0;
   const char *cause = free_binds ? "the stiffest contact an unbonded sphere can close within the neighbor skin"
                       : (kcn > 0.0 ? "bonds and contacts of touching spheres" : "bonds");
   if (comm->me == 0) {
-    char str[768];
+    char str[1024];
     if (dt_crit == 0.0)
       snprintf(str, sizeof(str), "check/timestep/ice: dt = %g s; nothing limits it yet: no intact bond, no "
                "touching contact and no contact within the neighbor skin (critical dt reported as 0)\n", update->dt);
     else   // velocity Verlet on a mode of frequency w: E between H and H / (1 - (w dt / 2)^2)
       snprintf(str, sizeof(str), "check/timestep/ice: dt = %g s, critical dt = %g s (%s), dt/dt_crit = %.3f%s; "
-               "the stiffest mode's energy is off by up to %.2g (1 %% needs dt/dt_crit < 0.0995)\n", update->dt,
-               dt_crit, cause, ratio, ratio > fraction ? ": too large" : ": stable",
-               ratio < 1.0 ? ratio * ratio / (1.0 - ratio * ratio) : INFINITY);
+               "the stiffest mode's energy is off by up to %.2g (1 %% needs dt/dt_crit < 0.0995); with the "
+               "contacts closed that a compression of the bonds by their creation gap (up to %.3g m) closes: "
+               "dt_closed = %g s, dt/dt_closed = %.3f (%s; docs/stability.md)\n",
+               update->dt, dt_crit, cause, ratio, ratio > fraction ? ": too large" : ": stable",
+               ratio < 1.0 ? ratio * ratio / (1.0 - ratio * ratio) : INFINITY, closing_gap, dt_closed, ratio_closed,
+               ratio_closed > 1.0 ? "above 1: unstable where the packing is compressed; a long run heats above about 0.3"
+               : (ratio_closed > 0.3 ? "a long run heats above about 0.3" : "no heating seen below 0.3"));
     if (screen) fputs(str, screen);
     if (logfile) fputs(str, logfile);
   }
+  char str[512];
   if (ratio > fraction) {
-    char str[512];
     // the critical step shifts as the packing deforms and bonds break (a wave floe's falls by
     // about 12 % over its preparation): the suggested step keeps a margin (docs/stability.md)
     snprintf(str, sizeof(str), "Fix check/timestep/ice: time step %g s is %.3g times the critical "
              "time step %g s of %s (allowed: fraction %g); a safe time step is %g s", update->dt, ratio, dt_crit,
              cause, fraction, std::min(fraction, SAFE_FRACTION) * dt_crit);
-    if (stop) error->all(FLERR, str);
-    else error->warning(FLERR, str);
-  }
+  } else if (closed > 0.0 && ratio_closed > closed) {
+    snprintf(str, sizeof(str), "Fix check/timestep/ice: time step %g s is %.3g times the critical time step "
+             "%g s with the bonded pairs' contacts closed (allowed: closed %g); a safe time step is %g s", update->dt,
+             ratio_closed, dt_closed, closed, closed * dt_closed);
+  } else return;
+  if (stop) error->all(FLERR, str);
+  else error->warning(FLERR, str);
 }
 
-// Largest eigenvalue of M^-1/2 K M^-1/2 by power iteration (Rayleigh quotient).
-double FixCheckTimestepIce::estimate()
+// The largest gap an intact bond was created across, r0 - r_i - r_j (0 if none): a compression
+// of the bonds by it closes the contact of every bonded pair.
+double FixCheckTimestepIce::find_closing_gap()
+{
+  double gap = 0.0, all = 0.0;
+  IceBondValues v;
+  for (int n = 0; n < neighbor->nbondlist; n++) {
+    bond->bond_values(n, v);
+    const int a = neighbor->bondlist[n][0], b = neighbor->bondlist[n][1];
+    gap = std::max(gap, v.length / (1.0 + v.strain) - atom->radius[a] - atom->radius[b]);
+  }
+  MPI_Allreduce(&gap, &all, 1, MPI_DOUBLE, MPI_MAX, world);
+  return all;
+}
+
+// Largest eigenvalue of M^-1/2 K M^-1/2 by power iteration (Rayleigh quotient), with the contact
+// springs of the pairs closer than gap.
+double FixCheckTimestepIce::estimate(double gap)
 {
   const int nlocal = atom->nlocal;
   if (atom->nmax > nmax) {
@@ -174,7 +213,7 @@ double FixCheckTimestepIce::estimate()
     const double inv = 1.0 / std::sqrt(sum);
     for (int i = 0; i < nlocal; i++)
       for (int k = 0; k < 6; k++) s[i][k] *= inv;
-    apply_stiffness();   // y = M^-1/2 K M^-1/2 s
+    apply_stiffness(gap);   // y = M^-1/2 K M^-1/2 s
     double dots[2] = {0.0, 0.0}, tot[2];
     for (int i = 0; i < nlocal; i++)
       for (int k = 0; k < 6; k++) {
@@ -233,7 +272,7 @@ double FixCheckTimestepIce::estimate_unbonded()
   return all;
 }
 
-void FixCheckTimestepIce::apply_stiffness()
+void FixCheckTimestepIce::apply_stiffness(double gap)
 {
   const int nlocal = atom->nlocal, nall = nlocal + atom->nghost;
   double **x = atom->x;
@@ -252,13 +291,13 @@ void FixCheckTimestepIce::apply_stiffness()
     if (tag[a] > tag[b]) std::swap(a, b);
     add_response(bond->bond_coeffs(n), a, b, 0.0, 0.0, true);
   }
-  // the contact springs of every touching pair, bonded or not, from the pair style's list
-  // (contacts that have not closed yet: estimate_unbonded(); with newton_pair off a pair with a
-  // ghost is on both ranks, and each adds its own atom's share)
+  // the contact springs of every pair closer than gap (0: touching), bonded or not, from the pair
+  // style's list (contacts that have not closed yet: estimate_unbonded(); with newton_pair off a
+  // pair with a ghost is on both ranks, and each adds its own atom's share)
   NeighList *list = force->pair ? force->pair->list : NULL;
   if (list && (kcn > 0.0 || kcs > 0.0)) {
     const Coeffs none = {0.0, 0.0, 0.0, 0.0};
-    ice_for_pairs_within(list, x, radius, 0.0, [&](int i, int j, int, double) {
+    ice_for_pairs_within(list, x, radius, gap, [&](int i, int j, int, double) {
       add_response(none, i, j, kcn, kcs, force->newton_pair || j < nlocal);
     });
   }
@@ -339,5 +378,6 @@ void FixCheckTimestepIce::unpack_reverse_comm(int n, int *list, double *buf)
 
 double FixCheckTimestepIce::compute_vector(int n)
 {
-  return n == 0 ? dt_crit : (dt_crit > 0.0 ? update->dt / dt_crit : 0.0);
+  const double t = n < 2 ? dt_crit : dt_closed;
+  return n % 2 == 0 ? t : (t > 0.0 ? update->dt / t : 0.0);
 }
