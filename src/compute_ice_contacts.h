@@ -39,8 +39,8 @@ The compute takes no arguments beyond 'compute ID group ice/contacts'.
 
 E: Compute ice/contacts requires ...
 
-The contact law of input/common/contact.in is needed: pair_style gran model hooke/stiffness
-tangential history (three history values per contact), with the stiffnesses kn and kt given
+The contact law of input/common/contact.in is needed: pair_style gran/ice (or gran model hooke/stiffness
+tangential history), three history values per contact, with the stiffnesses kn and kt given
 by fix property/global.
 
 */

@@ -107,7 +107,7 @@ void FixCheckTimestepIce::init()
   bond = force->bond ? dynamic_cast<BondIce *>(force->bond) : NULL;
   if (!bond) error->all(FLERR, "Fix check/timestep/ice requires bond_style ice");
   if (kcn < 0.0) {
-    // the contact law's stiffness, if the deck uses pair gran hooke/stiffness (one atom type)
+    // the contact law's stiffness, if the deck uses pair gran/ice or gran hooke/stiffness (one atom type)
     kcn = kcs = 0.0;
     FixPropertyGlobal *fkn = ice_contact_stiffness(modify, atom->ntypes, "kn", style);
     FixPropertyGlobal *fkt = ice_contact_stiffness(modify, atom->ntypes, "kt", style);

@@ -1,5 +1,6 @@
 /* LIGGGHTS-ICE: the contact law of the seed's Eqs. 1-3 as the decks set it up
-   (input/common/contact.in: pair gran hooke/stiffness with fix property/global kn and kt):
+   (input/common/contact.in: pair_style gran/ice, or pair gran hooke/stiffness, with fix
+   property/global kn and kt):
    its stiffnesses, the pairs of the pair style's neighbor list within reach, and the touching
    contacts with their springs. Shared by fix check/timestep/ice, compute ice/contacts and fix
    ice/contact/energy. */
@@ -56,7 +57,7 @@ struct IceContactLaw {
     PairGran *pair = force->pair ? dynamic_cast<PairGran *>(force->pair) : NULL;
     if (!pair || !pair->is_history() || pair->dnum_pair() != 3) {
       const std::string msg = std::string(caller) + " requires the contact law of input/common/contact.in: "
-                              "pair_style gran model hooke/stiffness tangential history";
+                              "pair_style gran/ice (or gran model hooke/stiffness tangential history)";
       error->all(FLERR, msg.c_str());
     }
     dnum = pair->dnum();

@@ -107,6 +107,10 @@ CASES = [
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025 start standing 1 0.3 20",
      "'start' needs 5 values: travelling|standing A k omega T"),
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025", "Fix ice/water needs a periodic x boundary"),
+    ("include input/common/contact.in", "include input/common/contact.in\npair_style gran/ice 2",
+     "Illegal pair_style gran/ice command: it takes no arguments"),
+    ("include input/common/contact.in", "pair_style gran/ice\npair_coeff * *",
+     "Pair style gran/ice needs fix property/global kn peratomtypepair 1"),
     # an error on one rank (Error::one) reaches the piped output before the abort (patches/0003)
     ("include input/common/seed_ice.in", "include input/common/no_such_file.in",
      "Cannot open input script input/common/no_such_file.in"),

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""The liggghts binary carries the package's styles: 'liggghts -h' lists its fix, compute and
-command styles; bond styles are not in that list, so a deck defines bond_style ice (and, as a
+"""The liggghts binary carries the package's styles: 'liggghts -h' lists its fix, compute,
+pair and command styles; bond styles are not in that list, so a deck defines bond_style ice (and, as a
 control, an unknown bond style, which the engine must refuse)."""
 import os
 import subprocess
@@ -28,6 +28,7 @@ EXPECTED = {
     "Fix styles": {"ice/bond/history", "ice/breaks", "ice/2d", "check/timestep/ice", "wave/ice", "ice/contact/energy",
                    "ice/servo", "ice/water"},
     "Dump styles:": {"ice/vtk"},
+    "Pair styles:": {"gran/ice"},
     "Command styles": {"create_ice_bonds"},
 }
 for title, names in EXPECTED.items():

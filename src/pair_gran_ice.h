@@ -1,0 +1,61 @@
+/* LIGGGHTS-ICE: pair_style gran/ice, the seed's contact law (Eqs. 1-3) in a loop of its own.
+   Physics in ice_contact_kernel.h; doc in docs/styles/pair_gran_ice.md. */
+
+#ifdef PAIR_CLASS
+
+PairStyle(gran/ice,PairGranIce)
+
+#else
+
+#ifndef LMP_PAIR_GRAN_ICE_H
+#define LMP_PAIR_GRAN_ICE_H
+
+#include <vector>
+#include "pair_gran.h"
+
+namespace LAMMPS_NS {
+
+// A granular pair style of the engine (PairGran: its neighbor lists, its contact history fix,
+// restart, compute pair/gran/local), with the force loop of the one law the package uses in
+// place of the general contact-model template.
+class PairGranIce : public PairGran {
+ public:
+  PairGranIce(class LAMMPS *);
+  void settings(int, char **);
+  void init_style();
+  void init_granular();
+  void read_restart_settings(FILE *, const int major, const int minor);
+  bool contact_match(const std::string mtype, const std::string model);
+  int64_t hashcode();
+  double stressStrainExponent() { return 1.0; }   // linear (Hertz would be 1.5)
+
+ protected:
+  void compute_force(int eflag, int vflag, int addflag);
+
+ private:
+  std::vector<double> kn_, kt_, mu_;   // per type pair, index (itype - 1) ntypes + jtype - 1
+  void register_history();
+  template <bool Tally> void loop(int addflag);
+};
+
+}
+
+#endif
+#endif
+
+/* ERROR/WARNING messages:
+
+E: Illegal pair_style gran/ice command: it takes no arguments
+
+The stiffnesses and friction come from fix property/global kn, kt and coefficientFriction.
+
+E: Pair style gran/ice needs fix property/global ...
+
+Define kn, kt and coefficientFriction per atom-type pair (input/common/contact.in does).
+
+E: Pair style gran/ice does not ...
+
+A feature of pair gran's other models (stored contact forces, multicontact, fix relax) was
+asked for; use pair_style gran for it.
+
+*/
