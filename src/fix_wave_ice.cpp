@@ -27,6 +27,8 @@
 #include "force.h"
 #include "ice_args.h"
 #include "ice_restart_section.h"
+#include "ice_wave_phase.h"
+#include "neighbor.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -34,7 +36,7 @@ using namespace FixConst;
 
 FixWaveIce::FixWaveIce(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), ramp(0.0), phase0(0.0), origin(update->ntimestep), work(0.0),
-  work_ahead(0.0), last_imposed(-1)
+  work_ahead(0.0), anchored_(-1), last_imposed(-1)
 {
   if (narg < 6) error->all(FLERR, "Illegal fix wave/ice command: expected 'fix ID group wave/ice A2 k2 omega [ramp T] [phase P]'");
   amplitude = ice_number(error, "fix wave/ice", "A2", arg[3]);
@@ -76,9 +78,11 @@ double FixWaveIce::wave_time(bigint step) const
   return (step - origin) * update->dt - ramp;
 }
 
-// v_y of the group at wave time t: one trigonometric function per particle, the time factors
-// once per call; the work of the imposition (see the header) with the cancelled f_y kept by
-// post_force()
+// v_y of the group at wave time t, a trig(phi), phi = k x + b, the time factors once per call;
+// sin and cos of each particle's phase are turned from the last step's (IceWavePhase::advance)
+// and evaluated anew every ANCHOR_EVERY steps, after the atoms were reordered (a neighbor list
+// build: migration, sorting) and where the phase jumped by more than MAX_STEP; the work of the
+// imposition (see the header) with the cancelled f_y kept by post_force()
 void FixWaveIce::impose(double t, bool count_work)
 {
   double **x = atom->x, **v = atom->v;
@@ -93,11 +97,27 @@ void FixWaveIce::impose(double t, bool count_work)
     a = amplitude * omega;
     b = phase0 - omega * t;
   }
+  const bigint step = update->ntimestep;
+  const bool anchor = anchored_ < 0 || step - anchored_ >= IceWavePhase::ANCHOR_EVERY || neighbor->ago == 0 ||
+                      (int) phi_.size() != nlocal;
+  if (anchor) {
+    sin_.resize(nlocal);
+    cos_.resize(nlocal);
+    phi_.resize(nlocal);
+    anchored_ = step;
+  }
   const double half_dt = 0.5 * update->dt;
   double dw = 0.0, ahead = 0.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double vnew = a * (ramping ? std::cos(k * x[i][0] + b) : std::sin(k * x[i][0] + b));
+    const double phi = k * x[i][0] + b, delta = phi - phi_[i];
+    if (anchor || std::fabs(delta) > IceWavePhase::MAX_STEP) {
+      sin_[i] = std::sin(phi);
+      cos_[i] = std::cos(phi);
+    } else
+      IceWavePhase::advance(sin_[i], cos_[i], delta);
+    phi_[i] = phi;
+    const double vnew = a * (ramping ? cos_[i] : sin_[i]);
     const double vold = v[i][1];
     dw += (0.5 * mass_of(i) * (vnew - vold) - fy_[i] * half_dt) * (vnew + vold);
     ahead += fy_[i] * vnew;

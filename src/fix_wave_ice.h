@@ -34,6 +34,8 @@ class FixWaveIce : public Fix {
   double work;     // this rank's share of the work of the imposed motion
   double work_ahead; // its part for the half step after the last imposition
   std::vector<double> fy_;   // the f_y that post_force cancelled, for the work
+  std::vector<double> sin_, cos_, phi_;   // per local atom: sin and cos of its phase phi (ice_wave_phase.h)
+  bigint anchored_;          // the step of the last exact evaluation (-1: none)
   bigint last_imposed;       // step of the last imposition
 
   double mass_of(int i) const;

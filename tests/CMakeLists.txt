@@ -19,6 +19,11 @@ target_include_directories(test_ice_wave_dispersion PRIVATE "${PROJECT_SOURCE_DI
 target_link_libraries(test_ice_wave_dispersion PRIVATE GTest::gtest_main)
 gtest_discover_tests(test_ice_wave_dispersion)
 
+add_executable(test_ice_wave_phase unit/test_ice_wave_phase.cpp)
+target_include_directories(test_ice_wave_phase PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(test_ice_wave_phase PRIVATE GTest::gtest_main)
+gtest_discover_tests(test_ice_wave_phase)
+
 add_executable(test_ice_wave_transmission unit/test_ice_wave_transmission.cpp)
 target_include_directories(test_ice_wave_transmission PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(test_ice_wave_transmission PRIVATE GTest::gtest_main Eigen3::Eigen)
