@@ -4,7 +4,7 @@ restarts.
 
   energy   total energy (kinetic + rotational + bond) over 1e5 steps: fluctuation below 1 %,
            drift (last tenth against first tenth) below 0.1 % of E0
-  ranks    the same run on 1, 2 and 4 ranks ends in the same state (positions to 1e-12,
+  ranks    the same run on 1, 2, 4 and 8 ranks (8 oversubscribed) ends in the same state (positions to 1e-12,
            velocities and spins to 1e-6 relative)
   restart  write_restart at mid-run (between two runs, and by 'restart N' during one),
            read_restart, continue: the same state as the uninterrupted run, to the same
@@ -67,7 +67,7 @@ def energy():
 
 def ranks():
     ref, _ = final_state("np1")
-    for n in (2, 4):
+    for n in (2, 4, 8):
         s, _ = final_state("np%d" % n, np=n)
         same_state(ref, s, "%d ranks vs 1" % n)
 

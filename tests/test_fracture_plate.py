@@ -3,16 +3,19 @@
 strengths, on 1 and 2 ranks:
   - intact + broken = created at every step (intact counted from the atoms' bond lists);
   - bonds do break, in tension mostly;
-  - the same bonds break, in the same steps and modes, on 1 and 2 ranks.
+  - the same bonds break, in the same steps and modes, on 1 and 2 ranks;
+  - with the argument 'many': the same on 4 and 8 ranks (oversubscribed on 2 cores), broken
+    count and fragments step by step and the break events, against 1 rank.
 The plate is read from a data file written here (the deck's own lattice, atom IDs in a fixed
 order): create_atoms numbers atoms by rank, and the Weibull strengths follow the IDs."""
 import math
 import os
+import sys
 import numpy as np
 import lmp
 
 DECK = "input/examples/plate_tension.in"
-OUT = os.path.join(lmp.ROOT, "out", "test_fracture")
+OUT = os.path.join(lmp.ROOT, "out", "test_fracture" + ("_many" if sys.argv[1:] == ["many"] else ""))
 D = 0.1
 
 
@@ -49,6 +52,16 @@ def events_key(ev):
 os.makedirs(OUT, exist_ok=True)
 write_plate(os.path.join(OUT, "plate.data"))
 rows1, ev1 = run(1)
+if sys.argv[1:] == ["many"]:
+    for n in (4, 8):
+        rows, ev = run(n)
+        lmp.check([r["nb[2]"] for r in rows1] == [r["nb[2]"] for r in rows] and
+                  [(r["frag[1]"], r["frag[2]"]) for r in rows1] == [(r["frag[1]"], r["frag[2]"]) for r in rows],
+                  "%d ranks: broken bonds and fragments agree step by step with 1 rank (%d broken, %d fragments)"
+                  % (n, rows[-1]["nb[2]"], rows[-1]["frag[1]"]))
+        lmp.check(ev.shape == ev1.shape and np.array_equal(events_key(ev1), events_key(ev)),
+                  "%d ranks: the same bonds break in the same steps and modes as on 1 rank" % n)
+    sys.exit(0)
 lmp.check(rows1[0]["nb[3]"] == 1340, "the data-file plate has the lattice plate's 1340 bonds")
 lmp.check(len(rows1) >= 3000, "thermo at every one of 3000 steps")
 bad = [r["Step"] for r in rows1 if r["nb[1]"] + r["nb[2]"] != r["nb[3]"] or r["nb[7]"] != 0]
