@@ -6,18 +6,24 @@
    global vector: 1 number of fragments, 2 atoms in the largest, 3 mean atoms per fragment,
    4 fragments of more than one atom.
    Each rank joins its atoms and ghosts along the neighbor bond list (so through periodic
-   images) by union-find; owned atoms and their ghosts exchange labels by forward and reverse
-   communication until no label changes anywhere. */
+   images) by union-find, each local set labelled by its lowest atom ID. A ghost then learns the
+   label of its atom's set on the owning rank (forward communication): the two labels name one
+   fragment. These pairs, a few per rank (the sets that reach the subdomain's edge), are
+   gathered on every rank, joined by a second union-find over the labels, and every atom takes
+   its set's lowest label: one pass, however many ranks a fragment spans. The fragment sizes are summed without a
+   gather: each rank counts its atoms per label and sends each count to the rank that owns
+   the label (label modulo the number of ranks), which adds them up; the statistics are then
+   reduced over the ranks. Memory and work per rank follow its own atoms. */
 
 #include "compute_ice_fragments.h"
 
 #include <algorithm>
-#include <map>
+#include <functional>
+#include <unordered_map>
 #include <vector>
 #include "atom.h"
 #include "comm.h"
 #include "error.h"
-#include "ice_gather.h"
 #include "memory.h"
 #include "neighbor.h"
 #include "update.h"
@@ -44,7 +50,7 @@ ComputeIceFragments::ComputeIceFragments(LAMMPS *lmp, int &iarg, int narg, char 
   size_vector = 4;
   extvector = 0;
   vector = new double[size_vector];
-  comm_forward = comm_reverse = 1;
+  comm_forward = 1;
 }
 
 ComputeIceFragments::~ComputeIceFragments()
@@ -68,58 +74,97 @@ void ComputeIceFragments::compute_peratom()
     vector_atom = label;
   }
   int *tag = atom->tag;
-  for (int i = 0; i < nlocal; i++) label[i] = tag[i];
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;
   const int nall = nlocal + atom->nghost;
-  std::vector<int> parent(nall);
-  int any = 1;
-  while (any) {
-    comm->forward_comm_compute(this);
-    // the local bonds' sets (union-find), each labelled by its lowest label
-    for (int i = 0; i < nall; i++) parent[i] = i;
-    for (int n = 0; n < nbondlist; n++) {
-      const int ra = find_root(parent, bondlist[n][0]), rb = find_root(parent, bondlist[n][1]);
-      if (ra == rb) continue;
-      if (label[ra] < label[rb]) parent[rb] = ra;
-      else parent[ra] = rb;
-    }
-    int changed = 0;
-    for (int i = 0; i < nall; i++) {
-      const double lowest = label[find_root(parent, i)];
-      if (lowest < label[i]) {
-        label[i] = lowest;
-        changed = 1;
-      }
-    }
-    comm->reverse_comm_compute(this);
-    MPI_Allreduce(&changed, &any, 1, MPI_INT, MPI_MAX, world);
+  // the local sets of atoms and ghosts joined by this rank's bonds, each with its lowest ID
+  std::vector<int> parent(nall), lowest(nall);
+  for (int i = 0; i < nall; i++) parent[i] = i;
+  for (int n = 0; n < nbondlist; n++) {
+    const int ra = find_root(parent, bondlist[n][0]), rb = find_root(parent, bondlist[n][1]);
+    if (ra != rb) parent[std::max(ra, rb)] = std::min(ra, rb);
   }
+  for (int i = 0; i < nall; i++) lowest[i] = tag[i];
+  for (int i = 0; i < nall; i++) {
+    const int r = find_root(parent, i);
+    lowest[r] = std::min(lowest[r], tag[i]);
+  }
+  for (int i = 0; i < nall; i++) label[i] = lowest[find_root(parent, i)];
+  // each ghost: its set's label here and its atom's set's label on the owner
+  std::vector<double> here(label + nlocal, label + nall);
+  comm->forward_comm_compute(this);
+  std::vector<int> pairs;
+  for (int g = nlocal; g < nall; g++) {
+    const int a = static_cast<int>(here[g - nlocal]), b = static_cast<int>(label[g]);
+    if (a != b) {
+      pairs.push_back(a);
+      pairs.push_back(b);
+    }
+  }
+  // every rank's pairs, joined over the labels: each label's lowest equivalent
+  const int nprocs = comm->nprocs;
+  int mine = pairs.size();
+  std::vector<int> counts(nprocs), at(nprocs);
+  MPI_Allgather(&mine, 1, MPI_INT, &counts[0], 1, MPI_INT, world);
+  for (int p = 0, n = 0; p < nprocs; n += counts[p], p++) at[p] = n;
+  std::vector<int> all(at[nprocs - 1] + counts[nprocs - 1]);
+  MPI_Allgatherv(pairs.empty() ? NULL : &pairs[0], mine, MPI_INT, all.empty() ? NULL : &all[0], &counts[0],
+                 &at[0], MPI_INT, world);
+  std::unordered_map<int, int> up;   // label -> a lower equivalent label (a forest)
+  std::function<int(int)> top = [&](int l) {
+    std::unordered_map<int, int>::iterator it = up.find(l);
+    if (it == up.end()) return l;
+    const int t = top(it->second);
+    it->second = t;
+    return t;
+  };
+  for (size_t k = 0; k < all.size(); k += 2) {
+    const int a = top(all[k]), b = top(all[k + 1]);
+    if (a != b) up[std::max(a, b)] = std::min(a, b);
+  }
+  for (int i = 0; i < nlocal; i++) label[i] = top(static_cast<int>(label[i]));
 }
 
 void ComputeIceFragments::compute_vector()
 {
   invoked_vector = update->ntimestep;
   if (invoked_peratom != update->ntimestep) compute_peratom();
-  std::vector<int> mine(atom->nlocal), all;
-  for (int i = 0; i < atom->nlocal; i++) mine[i] = static_cast<int>(label[i]);
-  ice_gather_to_root(world, mine, 0, all);
-  double v[4] = {0.0, 0.0, 0.0, 0.0};
-  if (comm->me == 0) {
-    std::map<int, int> size;
-    for (size_t k = 0; k < all.size(); k++) size[all[k]]++;
-    int largest = 0, multi = 0;
-    for (std::map<int, int>::const_iterator it = size.begin(); it != size.end(); ++it) {
-      largest = std::max(largest, it->second);
-      if (it->second > 1) multi++;
-    }
-    v[0] = size.size();
-    v[1] = largest;
-    v[2] = size.empty() ? 0.0 : double(all.size()) / size.size();
-    v[3] = multi;
+  const int nprocs = comm->nprocs;
+  // this rank's atoms per label, as (label, count) pairs for the label's owner rank
+  std::unordered_map<int, int> mine;
+  mine.reserve(2 * atom->nlocal + 1);
+  for (int i = 0; i < atom->nlocal; i++) mine[static_cast<int>(label[i])]++;
+  std::vector<int> nsend(nprocs, 0), nrecv(nprocs), at_send(nprocs), at_recv(nprocs);
+  for (std::unordered_map<int, int>::const_iterator it = mine.begin(); it != mine.end(); ++it)
+    nsend[it->first % nprocs] += 2;
+  for (int p = 0, at = 0; p < nprocs; at += nsend[p], p++) at_send[p] = at;
+  std::vector<int> out(at_send[nprocs - 1] + nsend[nprocs - 1]), fill(at_send);
+  for (std::unordered_map<int, int>::const_iterator it = mine.begin(); it != mine.end(); ++it) {
+    int &at = fill[it->first % nprocs];
+    out[at++] = it->first;
+    out[at++] = it->second;
   }
-  MPI_Bcast(v, 4, MPI_DOUBLE, 0, world);
-  for (int k = 0; k < 4; k++) vector[k] = v[k];
+  MPI_Alltoall(&nsend[0], 1, MPI_INT, &nrecv[0], 1, MPI_INT, world);
+  for (int p = 0, at = 0; p < nprocs; at += nrecv[p], p++) at_recv[p] = at;
+  std::vector<int> in(at_recv[nprocs - 1] + nrecv[nprocs - 1]);
+  MPI_Alltoallv(out.empty() ? NULL : &out[0], &nsend[0], &at_send[0], MPI_INT, in.empty() ? NULL : &in[0],
+                &nrecv[0], &at_recv[0], MPI_INT, world);
+  // the labels this rank owns, summed; then the statistics over the ranks
+  std::unordered_map<int, int> size;
+  size.reserve(in.size() + 1);
+  for (size_t k = 0; k < in.size(); k += 2) size[in[k]] += in[k + 1];
+  double sums[3] = {double(size.size()), 0.0, double(atom->nlocal)}, totals[3];   // fragments, multi, atoms
+  int largest = 0, all_largest = 0;
+  for (std::unordered_map<int, int>::const_iterator it = size.begin(); it != size.end(); ++it) {
+    largest = std::max(largest, it->second);
+    if (it->second > 1) sums[1] += 1.0;
+  }
+  MPI_Allreduce(sums, totals, 3, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(&largest, &all_largest, 1, MPI_INT, MPI_MAX, world);
+  vector[0] = totals[0];
+  vector[1] = all_largest;
+  vector[2] = totals[0] > 0.0 ? totals[2] / totals[0] : 0.0;
+  vector[3] = totals[1];
 }
 
 int ComputeIceFragments::pack_comm(int n, int *list, double *buf, int, int *)
@@ -131,17 +176,6 @@ int ComputeIceFragments::pack_comm(int n, int *list, double *buf, int, int *)
 void ComputeIceFragments::unpack_comm(int n, int first, double *buf)
 {
   for (int k = 0; k < n; k++) label[first + k] = buf[k];
-}
-
-int ComputeIceFragments::pack_reverse_comm(int n, int first, double *buf)
-{
-  for (int k = 0; k < n; k++) buf[k] = label[first + k];
-  return 1;
-}
-
-void ComputeIceFragments::unpack_reverse_comm(int n, int *list, double *buf)
-{
-  for (int k = 0; k < n; k++) label[list[k]] = std::min(label[list[k]], buf[k]);
 }
 
 double ComputeIceFragments::memory_usage()

@@ -23,8 +23,6 @@ class ComputeIceFragments : public Compute {
   void compute_vector();
   int pack_comm(int, int *, double *, int, int *);
   void unpack_comm(int, int, double *);
-  int pack_reverse_comm(int, int, double *);
-  void unpack_reverse_comm(int, int *, double *);
   double memory_usage();
 
  private:
