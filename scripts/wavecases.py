@@ -33,7 +33,7 @@ RESULT_KEYS = ("case", "size", "D", "dt", "transmission", "np", "tau_end", "peri
 # what a run writes into its folder (removed before a run starts, so that none is left from an earlier one)
 # (with the VTK files of earlier versions: particles_*.vtp, bonds.pvd)
 RUN_OUTPUTS = re.compile(r"^(result\.json|fragments\.txt|alpha\.txt|breaks\.txt|log\.liggghts|screen\.txt|run\.pvd|"
-                         r"run_\d+_(particles|bonds|breaks|cracks)\.vtp|frames\.png|figure_.*\.png|paraview_.*\.png|"
+                         r"run_\d+_(particles|bonds|breaks|cracks)(_\d+\.vtp|\.vtp|\.pvtp)|frames\.png|figure_.*\.png|paraview_.*\.png|"
                          r"bonds\.pvd|particles_\d+\.vtp|particles_boundingBox_\d+\.vtr|bonds_\d+_(bonds|breaks)\.vtp)$")
 PARTS = ("particles", "bonds", "breaks", "cracks")   # the parts of a frame of dump ice/vtk
 
@@ -191,6 +191,12 @@ class Frame:
         self.time, self.step, self.parts = time, step, parts
 
 
+def poly_reader(path):
+    """VTK's reader for a part of dump ice/vtk: a .vtp, or the .pvtp index of its pieces."""
+    import vtk
+    return vtk.vtkXMLPPolyDataReader() if path.endswith(".pvtp") else vtk.vtkXMLPolyDataReader()
+
+
 def frames(run):
     """The frames that RUN/run.pvd lists, in time order ([] when it has none); raises ic.BadFile
     if run.pvd is not a VTK collection or misses a part of a frame."""
@@ -204,7 +210,7 @@ def frames(run):
         raise ic.BadFile("%s: not a VTK collection (%s)" % (pvd, e))
     by_time = {}
     for d in sets:
-        m = re.match(r"^run_(\d+)_(\w+)\.vtp$", d.get("file", ""))
+        m = re.match(r"^run_(\d+)_([a-z]+)\.p?vtp$", d.get("file", ""))   # .pvtp: dump_modify pieces yes
         try:
             t = float(d.get("timestep"))
         except (TypeError, ValueError):
@@ -302,7 +308,7 @@ def read_vtp(path, arrays=()):
     vtk.vtkObject.GlobalWarningDisplayOff()   # VTK's own multi-line complaints; BadFile says it
     if not os.path.isfile(path):
         raise ic.BadFile("no such file %s" % path)
-    r = vtk.vtkXMLPolyDataReader()
+    r = poly_reader(path)
     r.SetFileName(path)
     r.Update()
     p = r.GetOutput()
@@ -325,7 +331,7 @@ def read_faces(path):
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
     pts, _ = read_vtp(path)
-    r = vtk.vtkXMLPolyDataReader()
+    r = poly_reader(path)
     r.SetFileName(path)
     r.Update()
     p = r.GetOutput()
@@ -516,7 +522,7 @@ def bending(run, data, A2, omega, dt, E=6e9, phi=0.82, slices=32):
     series = frames(run)
     out = []
     for f in series:
-        r = vtk.vtkXMLPolyDataReader()
+        r = poly_reader(f.parts["particles"])
         r.SetFileName(f.parts["particles"])
         r.Update()
         p = r.GetOutput()

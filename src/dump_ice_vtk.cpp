@@ -21,7 +21,12 @@
    Every file is written whole or not at all: the VTK writer writes into memory, the file is
    written with checked writes (a file not written whole is removed), name.pvd goes through a
    temporary file so that the previous index stays when it cannot be written; a failed write
-   stops the run ("Dump ice/vtk: cannot write FILE: <reason>"). Gathered on rank 0. */
+   stops the run ("Dump ice/vtk: cannot write FILE: <reason>"). Gathered on rank 0; with
+   dump_modify ID pieces yes each rank writes its own piece of every part,
+   name_STEP_PART_RANK.vtp (its atoms, its bonds, the breaks it computed), and rank 0 an index
+   name_STEP_PART.pvtp of the pieces, which the .pvd lists: nothing is gathered, a rank's memory
+   and work follow its own atoms. A piece's breaks stand at their atoms as this rank sees them
+   (owned or ghost); a break whose atoms have both left its reach stays where it broke. */
 
 #include "dump_ice_vtk.h"
 
@@ -31,8 +36,10 @@
 #include <cstdio>
 #include <cstring>
 #include <unistd.h>
+#include <vtkAbstractArray.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
+#include <vtkDataSetAttributes.h>
 #include <vtkDoubleArray.h>
 #include <vtkErrorCode.h>
 #include <vtkFieldData.h>
@@ -42,6 +49,7 @@
 #include <vtkPoints.h>
 #include <vtkXMLPolyDataWriter.h>
 #include "atom.h"
+#include "comm.h"
 #include "domain.h"
 #include "dump_particle.h"
 #include "error.h"
@@ -170,6 +178,55 @@ void add_break_arrays(vtkDataSetAttributes *to, const std::vector<DumpIceVTK::Br
   for (size_t k = 0; k < sizeof(all) / sizeof(all[0]); k++) to->AddArray(all[k]);
 }
 
+// the XML type name of a VTK array's values (as vtkXMLWriter writes them)
+const char *xml_type(vtkAbstractArray *a)
+{
+  switch (a->GetDataType()) {
+    case VTK_DOUBLE: return "Float64";
+    case VTK_FLOAT: return "Float32";
+    case VTK_INT: return "Int32";
+    case VTK_UNSIGNED_INT: return "UInt32";
+    case VTK_SHORT: return "Int16";
+    case VTK_UNSIGNED_SHORT: return "UInt16";
+    case VTK_CHAR: case VTK_SIGNED_CHAR: return "Int8";
+    case VTK_UNSIGNED_CHAR: return "UInt8";
+    default: return a->GetDataTypeSize() == 8 ? "Int64" : "Int32";   // vtkIdType, long
+  }
+}
+
+// the <PDataArray> declarations of a piece's point or cell arrays
+std::string declare_arrays(vtkDataSetAttributes *data)
+{
+  std::string text;
+  char line[512];
+  for (int k = 0; k < data->GetNumberOfArrays(); k++) {
+    vtkAbstractArray *a = data->GetAbstractArray(k);
+    if (!a || !a->GetName()) continue;
+    snprintf(line, sizeof(line), "      <PDataArray type=\"%s\" Name=\"%s\" NumberOfComponents=\"%d\"/>\n",
+             xml_type(a), a->GetName(), a->GetNumberOfComponents());
+    text += line;
+  }
+  return text;
+}
+
+// the index of a part's pieces (ParaView's parallel poly data): the arrays as in `like`, one
+// piece a rank, named after stem
+std::string pvtp_text(vtkPolyData *like, const std::string &stem, int nprocs)
+{
+  std::string text = "<?xml version=\"1.0\"?>\n<VTKFile type=\"PPolyData\" version=\"0.1\" "
+                     "byte_order=\"LittleEndian\" header_type=\"UInt64\">\n  <PPolyData GhostLevel=\"0\">\n";
+  text += "    <PPointData>\n" + declare_arrays(like->GetPointData()) + "    </PPointData>\n";
+  text += "    <PCellData>\n" + declare_arrays(like->GetCellData()) + "    </PCellData>\n";
+  text += "    <PPoints>\n      <PDataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\"/>\n"
+          "    </PPoints>\n";
+  char line[1024];
+  for (int r = 0; r < nprocs; r++) {
+    snprintf(line, sizeof(line), "    <Piece Source=\"%s_%d.vtp\"/>\n", stem.c_str(), r);
+    text += line;
+  }
+  return text + "  </PPolyData>\n</VTKFile>\n";
+}
+
 std::string base_name(const std::string &path)
 {
   const size_t slash = path.rfind('/');
@@ -179,7 +236,7 @@ std::string base_name(const std::string &path)
 }  // namespace
 
 DumpIceVTK::DumpIceVTK(LAMMPS *lmp, int narg, char **arg) :
-  Dump(lmp, narg, arg), particles(NULL), bond(NULL), cursor(0)
+  Dump(lmp, narg, arg), particles(NULL), own(NULL), pieces(false), bond(NULL), cursor(0)
 {
   if (narg < 5) error->all(FLERR, "Illegal dump ice/vtk command: expected 'dump ID group ice/vtk N file.pvd [attribute ...]'");
   const std::string name(filename);
@@ -204,11 +261,15 @@ DumpIceVTK::DumpIceVTK(LAMMPS *lmp, int narg, char **arg) :
   particles = new IceParticleFrame(lmp, igroup, nclusterprocs, multiproc, force->inumeric(FLERR, arg[3]), filewriter,
                                    fileproc);
   particles->parse_parameters(attrs.size(), &attrs[0], true);
+  // one writer per rank, in a cluster of one: the engine's dump particle packs this rank's atoms
+  own = new IceParticleFrame(lmp, igroup, 1, comm->nprocs, force->inumeric(FLERR, arg[3]), 1, comm->me);
+  own->parse_parameters(attrs.size(), &attrs[0], true);
 }
 
 DumpIceVTK::~DumpIceVTK()
 {
   delete particles;
+  delete own;
 }
 
 void DumpIceVTK::init_style()
@@ -218,6 +279,7 @@ void DumpIceVTK::init_style()
   bond->request_event_log();
   if (cursor > bond->event_log().size()) cursor = 0;
   particles->init_style();
+  own->init_style();
   if (!time_name.empty()) {
     const int ivar = input->variable->find(const_cast<char *>(time_name.c_str()));
     if (ivar < 0)
@@ -236,12 +298,20 @@ int DumpIceVTK::modify_param(int narg, char **arg)
     time_name = strcmp(arg[1], "seconds") == 0 ? "" : arg[1] + 2;
     return 2;
   }
+  if (strcmp(arg[0], "pieces") == 0) {
+    if (narg < 2 || (strcmp(arg[1], "yes") != 0 && strcmp(arg[1], "no") != 0))
+      error->all(FLERR, "Illegal dump_modify command: pieces needs 'yes' (each rank writes its own piece) or 'no'");
+    pieces = strcmp(arg[1], "yes") == 0;
+    return 2;
+  }
+  own->modify_param(narg, arg);
   return particles->modify_param(narg, arg);
 }
 
 bigint DumpIceVTK::memory_usage()
 {
-  return Dump::memory_usage() + particles->memory_usage() + (bigint) breaks.capacity() * sizeof(IceBreakEvent);
+  return Dump::memory_usage() + particles->memory_usage() + own->memory_usage() +
+         (bigint) breaks.capacity() * sizeof(IceBreakEvent);
 }
 
 double DumpIceVTK::time_value()
@@ -254,6 +324,44 @@ void DumpIceVTK::write()
 {
   const double t = time_value();
   vtkSmartPointer<vtkPolyData> parts[4];
+  char frame[64];
+  snprintf(frame, sizeof(frame), "_%0*lld", padflag, (long long) update->ntimestep);
+  const std::string prefix = stem + frame;
+  if (pieces) {
+    parts[0] = own->gather();
+    std::vector<IceBondValues> mine;
+    IceBondValues v;
+    for (int n = 0; n < neighbor->nbondlist; n++) {
+      if (!(atom->mask[neighbor->bondlist[n][0]] & groupbit) && !(atom->mask[neighbor->bondlist[n][1]] & groupbit))
+        continue;
+      bond->bond_values(n, v);
+      mine.push_back(v);
+    }
+    const std::vector<IceBreakEvent> &log = bond->event_log();
+    breaks.insert(breaks.end(), log.begin() + cursor, log.end());
+    cursor = log.size();
+    std::vector<BreakNow> now;
+    locate_own_breaks(now);
+    parts[1] = bond_lines(mine);
+    parts[2] = break_points(now);
+    parts[3] = crack_faces(now);
+    for (int k = 0; k < 4; k++) {
+      add_field(parts[k], "TimeValue", t);
+      add_field(parts[k], "time_s", update->get_cur_time());
+      add_field(parts[k], "step", (double) update->ntimestep);
+    }
+    std::string failed = write_pieces(parts, prefix);
+    if (me == 0 && failed.empty()) {
+      series.push_back(std::make_pair(t, base_name(prefix)));
+      failed = write_pvd();
+      if (!failed.empty()) series.pop_back();
+    }
+    int stop = !failed.empty(), any = 0;
+    MPI_Allreduce(&stop, &any, 1, MPI_INT, MPI_MAX, world);
+    if (stop) error->one(FLERR, ("Dump ice/vtk: cannot write " + failed).c_str());
+    if (any) error->all(FLERR, "Dump ice/vtk: another rank could not write its piece (its message is above)");
+    return;
+  }
   parts[0] = particles->gather();
 
   // this rank's bonds with either atom in the group
@@ -281,9 +389,6 @@ void DumpIceVTK::write()
     parts[1] = bond_lines(all);
     parts[2] = break_points(now);
     parts[3] = crack_faces(now);
-    char frame[64];
-    snprintf(frame, sizeof(frame), "_%0*lld", padflag, (long long) update->ntimestep);
-    const std::string prefix = stem + frame;
     for (int k = 0; k < 4 && failed.empty(); k++) {
       add_field(parts[k], "TimeValue", t);
       add_field(parts[k], "time_s", update->get_cur_time());
@@ -326,41 +431,61 @@ void DumpIceVTK::locate_breaks(std::vector<BreakNow> &now)
   MPI_Reduce(&mine[0], me == 0 ? &found[0] : NULL, 5 * n, MPI_DOUBLE, MPI_SUM, 0, world);
   if (me != 0) return;
   now.resize(breaks.size());
+  for (size_t k = 0; k < breaks.size(); k++) place_break(breaks[k], &found[10 * k], &found[10 * k + 5], now[k]);
+}
+
+// With pieces: this rank's breaks, their atoms where this rank sees them (owned or ghost).
+void DumpIceVTK::locate_own_breaks(std::vector<BreakNow> &now)
+{
+  now.resize(breaks.size());
   for (size_t k = 0; k < breaks.size(); k++) {
-    const IceBreakEvent &e = breaks[k];
-    const double *fi = &found[10 * k], *fj = &found[10 * k + 5];
-    BreakNow &b = now[k];
-    b.event = &e;
-    double d[3], dbreak = 0.0;
-    for (int c = 0; c < 3; c++) {
-      const double db = e.xj[c] - e.xi[c];
-      dbreak += db * db;
+    double f[2][5] = {{0.0}};
+    const int tags[2] = {breaks[k].tag_i, breaks[k].tag_j};
+    for (int a = 0; a < 2; a++) {
+      const int m = atom->map(tags[a]);
+      if (m < 0) continue;
+      for (int c = 0; c < 3; c++) f[a][c] = atom->x[m][c];
+      f[a][3] = atom->radius[m];
+      f[a][4] = 1.0;
     }
-    if (fi[4] != 1.0 || fj[4] != 1.0) {   // an atom is gone: where it broke
-      for (int c = 0; c < 3; c++) {
-        b.xi[c] = e.xi[c];
-        b.xj[c] = e.xj[c];
-        d[c] = e.xj[c] - e.xi[c];
-      }
-      b.ri = b.rj = 0.5 * std::sqrt(dbreak);
-    } else {
-      for (int c = 0; c < 3; c++) d[c] = fj[c] - fi[c];
-      domain->minimum_image(d);
-      for (int c = 0; c < 3; c++) {
-        b.xi[c] = fi[c];
-        b.xj[c] = fi[c] + d[c];
-      }
-      b.ri = fi[3];
-      b.rj = fj[3];
-    }
-    const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
-    const double ci = IceBond::contact_offset(len, b.ri, b.rj);
-    for (int c = 0; c < 3; c++) {
-      b.n[c] = len > 0.0 ? d[c] / len : e.n[c];
-      b.p[c] = b.xi[c] + ci * b.n[c];
-    }
-    b.opening = len - std::sqrt(dbreak);
+    place_break(breaks[k], f[0], f[1], now[k]);
   }
+}
+
+// A break as it stands: its atoms at fi, fj ({x, y, z, radius, 1}; a last value other than 1: not
+// found, the break stays where it was).
+void DumpIceVTK::place_break(const IceBreakEvent &e, const double *fi, const double *fj, BreakNow &b)
+{
+  b.event = &e;
+  double d[3], dbreak = 0.0;
+  for (int c = 0; c < 3; c++) {
+    const double db = e.xj[c] - e.xi[c];
+    dbreak += db * db;
+  }
+  if (fi[4] != 1.0 || fj[4] != 1.0) {   // an atom is gone: where it broke
+    for (int c = 0; c < 3; c++) {
+      b.xi[c] = e.xi[c];
+      b.xj[c] = e.xj[c];
+      d[c] = e.xj[c] - e.xi[c];
+    }
+    b.ri = b.rj = 0.5 * std::sqrt(dbreak);
+  } else {
+    for (int c = 0; c < 3; c++) d[c] = fj[c] - fi[c];
+    domain->minimum_image(d);
+    for (int c = 0; c < 3; c++) {
+      b.xi[c] = fi[c];
+      b.xj[c] = fi[c] + d[c];
+    }
+    b.ri = fi[3];
+    b.rj = fj[3];
+  }
+  const double len = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+  const double ci = IceBond::contact_offset(len, b.ri, b.rj);
+  for (int c = 0; c < 3; c++) {
+    b.n[c] = len > 0.0 ? d[c] / len : e.n[c];
+    b.p[c] = b.xi[c] + ci * b.n[c];
+  }
+  b.opening = len - std::sqrt(dbreak);
 }
 
 // the intact bonds, lines between the atom centres (j: the image nearest i)
@@ -447,6 +572,21 @@ vtkSmartPointer<vtkPolyData> DumpIceVTK::crack_faces(const std::vector<BreakNow>
   return poly;
 }
 
+// With pieces: this rank's piece of each part, prefix_PART_RANK.vtp, and on rank 0 the parts'
+// indices prefix_PART.pvtp; "" when written, else "FILE: reason"
+std::string DumpIceVTK::write_pieces(vtkSmartPointer<vtkPolyData> *parts, const std::string &prefix)
+{
+  char rank[32];
+  snprintf(rank, sizeof(rank), "_%d.vtp", me);
+  for (int k = 0; k < 4; k++) {
+    const std::string part = prefix + "_" + PARTS[k];
+    std::string failed = write_polydata(parts[k], part + rank);
+    if (failed.empty() && me == 0) failed = put_file(part + ".pvtp", pvtp_text(parts[k], base_name(part), nprocs));
+    if (!failed.empty()) return failed;
+  }
+  return "";
+}
+
 // name.pvd, through name.pvd.tmp: a failed write leaves the previous index
 std::string DumpIceVTK::write_pvd()
 {
@@ -455,8 +595,8 @@ std::string DumpIceVTK::write_pvd()
   char line[1024];
   for (size_t k = 0; k < series.size(); k++)
     for (int part = 0; part < 4; part++) {
-      snprintf(line, sizeof(line), "  <DataSet timestep=\"%.12g\" part=\"%d\" name=\"%s\" file=\"%s_%s.vtp\"/>\n",
-               series[k].first, part, PARTS[part], series[k].second.c_str(), PARTS[part]);
+      snprintf(line, sizeof(line), "  <DataSet timestep=\"%.12g\" part=\"%d\" name=\"%s\" file=\"%s_%s.%s\"/>\n",
+               series[k].first, part, PARTS[part], series[k].second.c_str(), PARTS[part], pieces ? "pvtp" : "vtp");
       text += line;
     }
   text += "</Collection>\n</VTKFile>\n";

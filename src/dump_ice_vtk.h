@@ -45,15 +45,21 @@ class DumpIceVTK : public Dump {
 
  private:
   class IceParticleFrame *particles;   // the engine's dump particle machinery (dump custom/vtk's)
+  class IceParticleFrame *own;         // the same for this rank's atoms only (dump_modify pieces yes)
+  bool pieces;                         // each rank writes its own piece, rank 0 the .pvtp indices
   class BondIce *bond;
   std::string stem;                    // filename without .pvd
   std::string time_name;               // dump_modify time v_NAME; "" = simulation time
   size_t cursor;                       // events of this rank's log already gathered
-  std::vector<IceBreakEvent> breaks;   // rank 0: every break since the dump was defined
+  std::vector<IceBreakEvent> breaks;   // every break since the dump was defined (rank 0; pieces:
+                                       // this rank's)
   std::vector<std::pair<double, std::string> > series;   // rank 0: (time value, frame stem)
 
   double time_value();
   void locate_breaks(std::vector<BreakNow> &now);
+  void locate_own_breaks(std::vector<BreakNow> &now);
+  void place_break(const IceBreakEvent &e, const double *fi, const double *fj, BreakNow &b);
+  std::string write_pieces(vtkSmartPointer<vtkPolyData> *parts, const std::string &prefix);
   vtkSmartPointer<vtkPolyData> bond_lines(const std::vector<IceBondValues> &);
   vtkSmartPointer<vtkPolyData> break_points(const std::vector<BreakNow> &);
   vtkSmartPointer<vtkPolyData> crack_faces(const std::vector<BreakNow> &);
@@ -79,6 +85,10 @@ E: Illegal dump_modify command: time ...
 E: Dump ice/vtk requires bond_style ice
 
 Define bond_style ice before the run that uses the dump.
+
+E: Illegal dump_modify command: pieces ...
+
+'dump_modify ID pieces yes' (each rank writes its own piece) or 'pieces no' (rank 0 gathers).
 
 E: Dump ice/vtk: cannot write FILE: ...
 
