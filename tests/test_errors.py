@@ -77,6 +77,8 @@ CASES = [
      "unknown keyword 'speed' (allowed: fraction, action, every, contact, iterations, closed)"),
     ("compute nb all ice/bonds", "fix c all check/timestep/ice closed 2", "'closed' must be 'none' or lie in (0, 1]"),
     ("compute nb all ice/bonds", "dump d all ice/vtk 10 out/bonds.vtp", "the file name must end in .pvd"),
+    ("compute nb all ice/bonds", "dump d all ice/vtk 10 out/run.pvd\ndump_modify d pieces maybe",
+     "pieces needs 'yes' (each rank writes its own piece) or 'no'"),
     ("compute nb all ice/bonds", "dump d all ice/vtk 10 out/run.pvd id colour",
      "unknown particle attribute 'colour' (allowed: those of dump custom/vtk"),
     ("compute nb all ice/bonds", "dump d all ice/vtk 10 out/run.pvd\ndump_modify d time tau",
