@@ -235,6 +235,8 @@ CASES = [
     ("run-table", ["--tau-end", -1] + RT, 2, "argument --tau-end: must be a number > 0, got '-1'"),
     ("run-table", ["--every", 0] + RT, 2, "argument --every: must be a number > 0, got '0'"),
     ("run-table", ["--seeds", 0] + RT, 2, "argument --seeds: must be an integer >= 1, got '0'"),
+    ("run-table", ["--material", F["ss.txt"]] + RT, 2,
+     "argument --material: %s: no 'variable stiffness equal X'" % F["ss.txt"]),
     ("bending", ["--material", F["ss.txt"]], 2, "argument --material: %s: no 'variable stiffness equal X'" % F["ss.txt"]),
     ("calibrate", ["x", "--nu", "0.5"], 2, "argument --nu: must be a number in (0, 0.5), got '0.5'"),
     ("calibrate", ["x", "--tol", "0"], 2, "argument --tol: must be a number in (0, 1], got '0'"),
