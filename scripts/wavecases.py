@@ -192,9 +192,11 @@ class Frame:
 
 
 def poly_reader(path):
-    """VTK's reader for a part of dump ice/vtk: a .vtp, or the .pvtp index of its pieces."""
+    """VTK's reader for a part of dump ice/vtk, on path: a .vtp, or the .pvtp index of its pieces."""
     import vtk
-    return vtk.vtkXMLPPolyDataReader() if path.endswith(".pvtp") else vtk.vtkXMLPolyDataReader()
+    r = vtk.vtkXMLPPolyDataReader() if path.endswith(".pvtp") else vtk.vtkXMLPolyDataReader()
+    r.SetFileName(path)
+    return r
 
 
 def frames(run):
@@ -309,7 +311,6 @@ def read_vtp(path, arrays=()):
     if not os.path.isfile(path):
         raise ic.BadFile("no such file %s" % path)
     r = poly_reader(path)
-    r.SetFileName(path)
     r.Update()
     p = r.GetOutput()
     if r.GetErrorCode() or p is None or p.GetPoints() is None:
@@ -332,7 +333,6 @@ def read_faces(path):
     from vtk.util.numpy_support import vtk_to_numpy
     pts, _ = read_vtp(path)
     r = poly_reader(path)
-    r.SetFileName(path)
     r.Update()
     p = r.GetOutput()
     cells = p.GetLines() if p.GetNumberOfLines() else p.GetPolys()
@@ -523,7 +523,6 @@ def bending(run, data, A2, omega, dt, E=6e9, phi=0.82, slices=32):
     out = []
     for f in series:
         r = poly_reader(f.parts["particles"])
-        r.SetFileName(f.parts["particles"])
         r.Update()
         p = r.GetOutput()
         x = vtk_to_numpy(p.GetPoints().GetData())[:, 0]

@@ -18,7 +18,6 @@
 #include "compute_ice_fragments.h"
 
 #include <algorithm>
-#include <functional>
 #include <unordered_map>
 #include <vector>
 #include "atom.h"
@@ -38,6 +37,18 @@ static int find_root(std::vector<int> &parent, int i)
     i = parent[i];
   }
   return i;
+}
+
+// the lowest label equivalent to l in the forest `up` (label -> a lower equivalent one), halving
+// the path on the way, as find_root does over indices
+static int find_label(std::unordered_map<int, int> &up, int l)
+{
+  for (std::unordered_map<int, int>::iterator it = up.find(l); it != up.end(); it = up.find(l)) {
+    std::unordered_map<int, int>::const_iterator next = up.find(it->second);
+    if (next != up.end()) it->second = next->second;
+    l = it->second;
+  }
+  return l;
 }
 
 ComputeIceFragments::ComputeIceFragments(LAMMPS *lmp, int &iarg, int narg, char **arg) :
@@ -111,18 +122,11 @@ void ComputeIceFragments::compute_peratom()
   MPI_Allgatherv(pairs.empty() ? NULL : &pairs[0], mine, MPI_INT, all.empty() ? NULL : &all[0], &counts[0],
                  &at[0], MPI_INT, world);
   std::unordered_map<int, int> up;   // label -> a lower equivalent label (a forest)
-  std::function<int(int)> top = [&](int l) {
-    std::unordered_map<int, int>::iterator it = up.find(l);
-    if (it == up.end()) return l;
-    const int t = top(it->second);
-    it->second = t;
-    return t;
-  };
   for (size_t k = 0; k < all.size(); k += 2) {
-    const int a = top(all[k]), b = top(all[k + 1]);
+    const int a = find_label(up, all[k]), b = find_label(up, all[k + 1]);
     if (a != b) up[std::max(a, b)] = std::min(a, b);
   }
-  for (int i = 0; i < nlocal; i++) label[i] = top(static_cast<int>(label[i]));
+  for (int i = 0; i < nlocal; i++) label[i] = find_label(up, static_cast<int>(label[i]));
 }
 
 void ComputeIceFragments::compute_vector()

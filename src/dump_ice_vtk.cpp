@@ -323,46 +323,11 @@ double DumpIceVTK::time_value()
 void DumpIceVTK::write()
 {
   const double t = time_value();
-  vtkSmartPointer<vtkPolyData> parts[4];
   char frame[64];
   snprintf(frame, sizeof(frame), "_%0*lld", padflag, (long long) update->ntimestep);
   const std::string prefix = stem + frame;
-  if (pieces) {
-    parts[0] = own->gather();
-    std::vector<IceBondValues> mine;
-    IceBondValues v;
-    for (int n = 0; n < neighbor->nbondlist; n++) {
-      if (!(atom->mask[neighbor->bondlist[n][0]] & groupbit) && !(atom->mask[neighbor->bondlist[n][1]] & groupbit))
-        continue;
-      bond->bond_values(n, v);
-      mine.push_back(v);
-    }
-    const std::vector<IceBreakEvent> &log = bond->event_log();
-    breaks.insert(breaks.end(), log.begin() + cursor, log.end());
-    cursor = log.size();
-    std::vector<BreakNow> now;
-    locate_own_breaks(now);
-    parts[1] = bond_lines(mine);
-    parts[2] = break_points(now);
-    parts[3] = crack_faces(now);
-    for (int k = 0; k < 4; k++) {
-      add_field(parts[k], "TimeValue", t);
-      add_field(parts[k], "time_s", update->get_cur_time());
-      add_field(parts[k], "step", (double) update->ntimestep);
-    }
-    std::string failed = write_pieces(parts, prefix);
-    if (me == 0 && failed.empty()) {
-      series.push_back(std::make_pair(t, base_name(prefix)));
-      failed = write_pvd();
-      if (!failed.empty()) series.pop_back();
-    }
-    int stop = !failed.empty(), any = 0;
-    MPI_Allreduce(&stop, &any, 1, MPI_INT, MPI_MAX, world);
-    if (stop) error->one(FLERR, ("Dump ice/vtk: cannot write " + failed).c_str());
-    if (any) error->all(FLERR, "Dump ice/vtk: another rank could not write its piece (its message is above)");
-    return;
-  }
-  parts[0] = particles->gather();
+  vtkSmartPointer<vtkPolyData> parts[4];
+  parts[0] = (pieces ? own : particles)->gather();
 
   // this rank's bonds with either atom in the group
   int **bondlist = neighbor->bondlist;
@@ -374,36 +339,46 @@ void DumpIceVTK::write()
     bond->bond_values(n, v);
     mine.push_back(v);
   }
-  ice_gather_to_root(world, mine, 0, all);
 
+  // the breaks since the last frame: this rank's own (pieces), or every rank's on rank 0
   const std::vector<IceBreakEvent> &log = bond->event_log();
-  std::vector<IceBreakEvent> fresh;
-  ice_gather_to_root(world, log, cursor, fresh);
-  cursor = log.size();
-  if (me == 0) breaks.insert(breaks.end(), fresh.begin(), fresh.end());
   std::vector<BreakNow> now;
-  locate_breaks(now);
+  if (pieces) {
+    breaks.insert(breaks.end(), log.begin() + cursor, log.end());
+    locate_own_breaks(now);
+  } else {
+    ice_gather_to_root(world, mine, 0, all);
+    std::vector<IceBreakEvent> fresh;
+    ice_gather_to_root(world, log, cursor, fresh);
+    if (me == 0) breaks.insert(breaks.end(), fresh.begin(), fresh.end());
+    locate_breaks(now);
+  }
+  cursor = log.size();
 
-  std::string failed;   // rank 0: "FILE: reason" of a file it could not write
-  if (me == 0) {
-    parts[1] = bond_lines(all);
+  std::string failed;   // "FILE: reason" of a file this rank could not write
+  if (pieces || me == 0) {
+    parts[1] = bond_lines(pieces ? mine : all);
     parts[2] = break_points(now);
     parts[3] = crack_faces(now);
-    for (int k = 0; k < 4 && failed.empty(); k++) {
+    for (int k = 0; k < 4; k++) {
       add_field(parts[k], "TimeValue", t);
       add_field(parts[k], "time_s", update->get_cur_time());
       add_field(parts[k], "step", (double) update->ntimestep);
-      failed = write_polydata(parts[k], prefix + "_" + PARTS[k] + ".vtp");
     }
-    if (failed.empty()) {
+    failed = write_parts(parts, prefix);
+    if (me == 0 && failed.empty()) {
       series.push_back(std::make_pair(t, base_name(prefix)));
       failed = write_pvd();
       if (!failed.empty()) series.pop_back();
     }
   }
-  int stop = !failed.empty();
-  MPI_Bcast(&stop, 1, MPI_INT, 0, world);
-  if (stop) error->all(FLERR, ("Dump ice/vtk: cannot write " + failed).c_str());
+  // a failed write stops every rank; rank 0 names its file, another rank's piece is named by it
+  int stop = !failed.empty(), any = 0;
+  MPI_Allreduce(&stop, &any, 1, MPI_INT, MPI_MAX, world);
+  if (!any) return;
+  if (stop && me != 0) error->one(FLERR, ("Dump ice/vtk: cannot write " + failed).c_str());
+  error->all(FLERR, ("Dump ice/vtk: cannot write " +
+                     (failed.empty() ? std::string("a piece of another rank (its message is above)") : failed)).c_str());
 }
 
 // Rank 0's breaks with their atoms where they are now: rank 0 sends the atoms' IDs, each rank
@@ -572,16 +547,17 @@ vtkSmartPointer<vtkPolyData> DumpIceVTK::crack_faces(const std::vector<BreakNow>
   return poly;
 }
 
-// With pieces: this rank's piece of each part, prefix_PART_RANK.vtp, and on rank 0 the parts'
-// indices prefix_PART.pvtp; "" when written, else "FILE: reason"
-std::string DumpIceVTK::write_pieces(vtkSmartPointer<vtkPolyData> *parts, const std::string &prefix)
+// The frame's parts, prefix_PART.vtp (rank 0), or with pieces this rank's prefix_PART_RANK.vtp
+// and on rank 0 the parts' indices prefix_PART.pvtp; "" when written, else "FILE: reason" of
+// the first file that could not be
+std::string DumpIceVTK::write_parts(vtkSmartPointer<vtkPolyData> *parts, const std::string &prefix)
 {
-  char rank[32];
-  snprintf(rank, sizeof(rank), "_%d.vtp", me);
+  char piece[32] = ".vtp";
+  if (pieces) snprintf(piece, sizeof(piece), "_%d.vtp", me);
   for (int k = 0; k < 4; k++) {
     const std::string part = prefix + "_" + PARTS[k];
-    std::string failed = write_polydata(parts[k], part + rank);
-    if (failed.empty() && me == 0) failed = put_file(part + ".pvtp", pvtp_text(parts[k], base_name(part), nprocs));
+    std::string failed = write_polydata(parts[k], part + piece);
+    if (failed.empty() && pieces && me == 0) failed = put_file(part + ".pvtp", pvtp_text(parts[k], base_name(part), nprocs));
     if (!failed.empty()) return failed;
   }
   return "";

@@ -59,7 +59,7 @@ class DumpIceVTK : public Dump {
   void locate_breaks(std::vector<BreakNow> &now);
   void locate_own_breaks(std::vector<BreakNow> &now);
   void place_break(const IceBreakEvent &e, const double *fi, const double *fj, BreakNow &b);
-  std::string write_pieces(vtkSmartPointer<vtkPolyData> *parts, const std::string &prefix);
+  std::string write_parts(vtkSmartPointer<vtkPolyData> *parts, const std::string &prefix);
   vtkSmartPointer<vtkPolyData> bond_lines(const std::vector<IceBondValues> &);
   vtkSmartPointer<vtkPolyData> break_points(const std::vector<BreakNow> &);
   vtkSmartPointer<vtkPolyData> crack_faces(const std::vector<BreakNow> &);

@@ -135,7 +135,9 @@ void FixCheckTimestepIce::check()
   dt_crit = lam > 0.0 ? 2.0 / std::sqrt(lam) : 0.0;
   const double ratio = dt_crit > 0.0 ? update->dt / dt_crit : 0.0;
   closing_gap = find_closing_gap();
-  const double lam_closed = std::max(lam, kcn > 0.0 || kcs > 0.0 ? estimate(closing_gap) : 0.0);
+  // with no gap (or no contact law) the closed packing is the one just estimated
+  const double lam_closed =
+      closing_gap > 0.0 && (kcn > 0.0 || kcs > 0.0) ? std::max(lam, estimate(closing_gap)) : lam;
   dt_closed = lam_closed > 0.0 ? 2.0 / std::sqrt(lam_closed) : 0.0;
   const double ratio_closed = dt_closed > 0.0 ? update->dt / dt_closed : 0.0;
   const char *cause = free_binds ? "the stiffest contact an unbonded sphere can close within the neighbor skin"

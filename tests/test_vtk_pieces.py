@@ -43,7 +43,6 @@ L = lmp.data_box(spec)[0]
 def read(path):
     before = os.path.getsize(messages)
     r = wavecases.poly_reader(path)
-    r.SetFileName(path)
     r.Update()
     said = open(messages, errors="replace").read()[before:]
     lmp.check(r.GetErrorCode() == 0 and not said, "%s reads without an error or a warning%s"
