@@ -42,6 +42,7 @@
 #include "ice_restart_section.h"
 #include "ice_water_columns.h"
 #include "modify.h"
+#include "neighbor.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -69,7 +70,7 @@ int smooth_size(int n)
 
 FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), gravity(9.81), thickness(0.0), tolerance(1e-12), ncolumns_asked(0), start_T(0.0),
-  origin(update->ntimestep), id_ref(NULL), own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), iterations(0), energy_step(-1)
+  origin(update->ntimestep), id_ref(NULL), own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), located_build(-1), iterations(0), energy_step(-1)
 {
   if (narg < 5)
     error->all(FLERR, "Illegal fix ice/water command: expected 'fix ID group ice/water H rho_w [gravity g] "
@@ -201,7 +202,7 @@ int FixIceWater::column_of(double xref) const
 // the columns over the box's periodic length, their masses from the reference x
 void FixIceWater::build_columns()
 {
-  double *rmass = atom->rmass, *radius = atom->radius, **xref = ref->array_atom;
+  double *rmass = atom->rmass, *radius = atom->radius;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   double local[2] = {0.0, 0.0}, total[2];
@@ -228,8 +229,10 @@ void FixIceWater::build_columns()
   width = length / n;
   std::vector<double> mine(n, 0.0);
   mass.assign(n, 0.0);
+  located_build = -1;   // the columns may have changed
+  locate_atoms();
   for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) mine[column_of(xref[i][0])] += rmass[i];
+    if (where[i] >= 0) mine[where[i]] += rmass[i];
   MPI_Allreduce(mine.data(), mass.data(), n, MPI_DOUBLE, MPI_SUM, world);
   for (int c = 0; c < n; c++)
     if (mass[c] == 0.0) {
@@ -260,19 +263,30 @@ void FixIceWater::setup(int vflag)
   post_force(vflag);
 }
 
+// where[i]: the column of local atom i (-1: not in the group), from its reference x. Atoms change
+// rank or order only at neighbor builds (exchange, sort), so it is found again only after one.
+void FixIceWater::locate_atoms()
+{
+  const int nlocal = atom->nlocal;
+  if (located_build == neighbor->ncalls && (int) where.size() == nlocal) return;
+  double **xref = ref->array_atom;
+  int *mask = atom->mask;
+  where.resize(nlocal);
+  for (int i = 0; i < nlocal; i++) where[i] = (mask[i] & groupbit) ? column_of(xref[i][0]) : -1;
+  located_build = neighbor->ncalls;
+}
+
 // per column c: out[c] = the sum of first(i) and out[n + c] that of second(i) over the group's
-// atoms in c, over all ranks; where[i] = the column of local atom i
+// atoms in c, over all ranks
 template <class First, class Second>
 void FixIceWater::column_totals(First first, Second second, std::vector<double> &out)
 {
-  double **xref = ref->array_atom;
-  int *mask = atom->mask;
+  locate_atoms();
   const int nlocal = atom->nlocal, n = columns->size();
   std::fill(partial.begin(), partial.end(), 0.0);
-  where.resize(nlocal);
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    const int c = where[i] = column_of(xref[i][0]);
+    const int c = where[i];
+    if (c < 0) continue;
     partial[c] += first(i);
     partial[n + c] += second(i);
   }
@@ -282,7 +296,6 @@ void FixIceWater::column_totals(First first, Second second, std::vector<double> 
 void FixIceWater::post_force(int)
 {
   double **x = atom->x, **f = atom->f, *rmass = atom->rmass, **xref = ref->array_atom;
-  int *mask = atom->mask;
   const int nlocal = atom->nlocal, n = columns->size();
   column_totals([&](int i) { return f[i][1]; }, [&](int i) { return rmass[i] * (x[i][1] - xref[i][1]); }, sums);
   const double G = columns->stiffness();
@@ -302,7 +315,7 @@ void FixIceWater::post_force(int)
   // each atom's share of its column's water force P_c = M_c a_c - F_c
   for (int c = 0; c < n; c++) share[c] = accel[c] - sums[c] / mass[c];
   for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) f[i][1] += rmass[i] * share[where[i]];
+    if (where[i] >= 0) f[i][1] += rmass[i] * share[where[i]];
 }
 
 bool FixIceWater::driving() const

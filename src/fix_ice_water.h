@@ -51,12 +51,14 @@ class FixIceWater : public Fix {
   std::vector<double> partial;   // per column, this rank's share of two sums (column_totals)
   std::vector<double> sums;      // per column: force, m (y - y_ref), over all ranks (post_force)
   std::vector<double> rhs, share;   // per column: F - G W; a_c - F_c / M_c (post_force)
-  std::vector<int> where;        // per local atom: its column
+  std::vector<int> where;        // per local atom: its column, -1 outside the group (locate_atoms)
+  bigint located_build;          // neighbor->ncalls when where was found
   int iterations;                // of the last solve
   bigint energy_step;            // step of the cached energies
   double energy[3];              // potential, kinetic, drift / width
 
   int column_of(double xref) const;
+  void locate_atoms();
   template <class First, class Second>
   void column_totals(First first, Second second, std::vector<double> &out);
   bool driving() const;
