@@ -388,17 +388,13 @@ FixIceBondHistory *BondIce::history()
     error->all(FLERR, "Bond style ice needs room for bonds on each atom: give the data file's header "
                "'N extra bond per atom' with N >= 1 (input/common/empty_box.data has 16)");
   if (ifix < 0) {
-    char nslots[32], nvals[32];
-    snprintf(nslots, sizeof(nslots), "%d", atom->bond_per_atom);
+    char nvals[32];
     snprintf(nvals, sizeof(nvals), "%d", int(NHISTORY));
-    char *args[5] = {(char *) HISTORY_ID, (char *) "all", (char *) "ice/bond/history", nslots, nvals};
-    modify->add_fix(5, args);
+    char *args[4] = {(char *) HISTORY_ID, (char *) "all", (char *) "ice/bond/history", nvals};
+    modify->add_fix(4, args);
     ifix = modify->find_fix(HISTORY_ID);
   }
   hist_ = static_cast<FixIceBondHistory *>(modify->fix[ifix]);
-  if (hist_->slots() != atom->bond_per_atom)
-    error->all(FLERR, "Bond style ice: the bond history has another number of bond slots per atom "
-               "than this system ('extra bond per atom' changed)");
   return hist_;
 }
 

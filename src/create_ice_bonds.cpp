@@ -136,7 +136,7 @@ void CreateIceBonds::command(int narg, char **arg)
       }
       bond_atom[i][num_bond[i]] = tag[j];
       bond_type[i][num_bond[i]] = btype;
-      hist->set_slot_zero(i, num_bond[i]);
+      hist->forget_partner(i, tag[j]);   // an earlier bond's history, if delete_bonds left one
       num_bond[i]++;
       nadded++;
       if (d > rmax_local) rmax_local = d;
@@ -149,6 +149,7 @@ void CreateIceBonds::command(int narg, char **arg)
   MPI_Allreduce(&rmax_local, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   atom->nbonds += nall;
   hist->created += nall;
+  hist->fit_slots();
 
   if (comm->me == 0) {
     char str[256];

@@ -2,6 +2,7 @@
 
 #include "fix_ice_bond_history.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -16,18 +17,17 @@
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
-// fix ID all ice/bond/history maxbond nvalues
+// fix ID all ice/bond/history nvalues (created collectively: by bond_style ice's init, a compute
+// or create_ice_bonds)
 FixIceBondHistory::FixIceBondHistory(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), created(0), broken(0), tensile(0), shear(0), released(0.0), hist(NULL), loaded_(false),
-  changed_(false), loaded_build_(-1)
+  Fix(lmp, narg, arg), created(0), broken(0), tensile(0), shear(0), released(0.0), nslots(1), hist(NULL),
+  loaded_(false), changed_(false), loaded_build_(-1)
 {
-  if (narg != 5) error->all(FLERR, "Illegal fix ice/bond/history command: "
+  if (narg != 4) error->all(FLERR, "Illegal fix ice/bond/history command: "
                             "it is created by bond_style ice, not by an input script");
-  maxbond = force->inumeric(FLERR, arg[3]);
-  nvalues = force->inumeric(FLERR, arg[4]);
-  if (maxbond < 1 || nvalues < 1)
-    error->all(FLERR, "Illegal fix ice/bond/history command: slots and values must be >= 1");
-  perAtom = 1 + maxbond + maxbond * nvalues;
+  nvalues = force->inumeric(FLERR, arg[3]);
+  if (nvalues < 1) error->all(FLERR, "Illegal fix ice/bond/history command: values must be >= 1");
+  perAtom = 1 + nslots + nslots * nvalues;
 
   restart_global = 1;
   restart_peratom = 1;
@@ -35,6 +35,7 @@ FixIceBondHistory::FixIceBondHistory(LAMMPS *lmp, int narg, char **arg) :
   atom->add_callback(0);
   atom->add_callback(1);
   for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  fit_slots();
 }
 
 FixIceBondHistory::~FixIceBondHistory()
@@ -83,31 +84,77 @@ void FixIceBondHistory::map_slots()
 void FixIceBondHistory::match_slots(int i)
 {
   const int *partner = atom->bond_atom[i], nbond = atom->num_bond[i];
-  const double own = hist[i][0];
-  if (own != 0.0 && own != double(atom->tag[i])) {
+  bool same = hist[i][0] == double(atom->tag[i]) && nbond <= nslots;
+  for (int m = 0; m < nslots && same; m++) same = partner_of_slot(i, m) == (m < nbond ? double(partner[m]) : 0.0);
+  if (same) return;
+  const std::vector<double> old(hist[i], hist[i] + perAtom);
+  match_into(i, old.data(), nslots);
+}
+
+// atom i's row from its row old, laid out with old_slots slots (the IDs, then the values)
+void FixIceBondHistory::match_into(int i, const double *old, int old_slots)
+{
+  const int *partner = atom->bond_atom[i], nbond = atom->num_bond[i];
+  if (old[0] != 0.0 && old[0] != double(atom->tag[i])) {
     char str[256];
     snprintf(str, sizeof(str), "Bond style ice: atom %d carries the bond history of atom ID %.0f: atom IDs "
-             "changed since the bonds were made, and the history cannot follow them", atom->tag[i], own);
+             "changed since the bonds were made, and the history cannot follow them", atom->tag[i], old[0]);
+    error->one(FLERR, str);
+  }
+  if (nbond > nslots) {
+    char str[256];
+    snprintf(str, sizeof(str), "Bond style ice: atom %d has %d bonds, its history %d slots: bonds were added "
+             "during a run by a command other than create_ice_bonds", atom->tag[i], nbond, nslots);
     error->one(FLERR, str);
   }
   hist[i][0] = atom->tag[i];
-  bool same = true;
-  for (int m = 0; m < maxbond && same; m++) same = partner_of_slot(i, m) == (m < nbond ? double(partner[m]) : 0.0);
-  if (same) return;
-  std::vector<double> old(hist[i], hist[i] + perAtom);
-  std::vector<bool> taken(maxbond, false);
-  for (int m = 0; m < maxbond; m++) {
-    int k = 0;   // the slot of the m-th bond's partner, if it has one
-    while (m < nbond && k < maxbond && (taken[k] || old[1 + k] != double(partner[m]))) k++;
+  std::vector<bool> taken(old_slots, false);
+  for (int m = 0; m < nslots; m++) {
+    int k = 0;   // the old slot of the m-th bond's partner, if it has one
+    while (m < nbond && k < old_slots && (taken[k] || old[1 + k] != double(partner[m]))) k++;
     double *h = slot(i, m);
-    if (m < nbond && k < maxbond) {
+    if (m < nbond && k < old_slots) {
       taken[k] = true;
-      memcpy(h, &old[1 + maxbond + k * nvalues], nvalues * sizeof(double));
+      memcpy(h, &old[1 + old_slots + k * nvalues], nvalues * sizeof(double));
     } else {
       memset(h, 0, nvalues * sizeof(double));   // a new bond, or no bond
     }
     partner_of_slot(i, m) = m < nbond ? partner[m] : 0;
   }
+}
+
+// The slots per atom: as many as the most bonds an atom holds (at least 1), the same on every
+// rank; collective (the fix's creation, each run's setup, create_ice_bonds, read_restart).
+void FixIceBondHistory::fit_slots()
+{
+  int most = 1, all;
+  for (int i = 0; i < atom->nlocal; i++) most = std::max(most, atom->num_bond[i]);
+  MPI_Allreduce(&most, &all, 1, MPI_INT, MPI_MAX, world);
+  resize_slots(all);
+}
+
+// n slots per atom, each atom's bonds keeping their history (matched by partner ID)
+void FixIceBondHistory::resize_slots(int n)
+{
+  if (n == nslots) return;
+  store_rows();
+  double **old = hist;
+  const int old_slots = nslots;
+  hist = NULL;
+  nslots = n;
+  perAtom = 1 + nslots + nslots * nvalues;
+  grow_arrays(atom->nmax);
+  for (int i = 0; i < atom->nlocal; i++) match_into(i, old[i], old_slots);
+  memory->destroy(old);
+  loaded_ = false;   // the rows' map to the slots is of the old layout
+}
+
+// a bond (re)made with partner: whatever history atom i's slots keep of an earlier bond with it
+// is not this bond's
+void FixIceBondHistory::forget_partner(int i, int partner)
+{
+  for (int m = 0; m < nslots; m++)
+    if (partner_of_slot(i, m) == double(partner)) set_slot_zero(i, m);
 }
 
 void FixIceBondHistory::load_rows()
@@ -237,8 +284,8 @@ void FixIceBondHistory::unpack_restart(int nlocal, int nth)
   int m = 0;
   for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
   if (static_cast<int>(extra[nlocal][m]) != perAtom + 1)
-    error->one(FLERR, "Fix ice/bond/history: per-atom restart data has another size than "
-               "'extra bond per atom' x history values of this run (or the restart file was written by "
+    error->one(FLERR, "Fix ice/bond/history: per-atom restart data has another size than the "
+               "bond slots x history values of the file's global section (or the restart file was written by "
                "an earlier version of the package, whose bond history had no partner IDs)");
   memcpy(hist[nlocal], &extra[nlocal][m + 1], perAtom * sizeof(double));
 }
@@ -253,7 +300,7 @@ int FixIceBondHistory::maxsize_restart() { return perAtom + 1; }
 void FixIceBondHistory::write_restart(FILE *fp)
 {
   store_rows();   // before the atoms' slots are packed
-  double list[7] = {double(maxbond), double(nvalues), double(created), double(broken),
+  double list[7] = {double(nslots), double(nvalues), double(created), double(broken),
                     double(tensile), double(shear), released};
   if (comm->me == 0) ice_restart_write(fp, list, 7);
 }
@@ -261,12 +308,13 @@ void FixIceBondHistory::write_restart(FILE *fp)
 void FixIceBondHistory::restart(char *buf)
 {
   const double *list = ice_restart_read(buf, 7, "Fix ice/bond/history", id, error);
-  if (int(list[0]) != maxbond || int(list[1]) != nvalues) {
+  if (int(list[1]) != nvalues || int(list[0]) < 1 || int(list[0]) > atom->bond_per_atom) {
     char str[256];
-    snprintf(str, sizeof(str), "Fix ice/bond/history: restart file holds %d bond slots of %d "
-             "values, this run has %d of %d", int(list[0]), int(list[1]), maxbond, nvalues);
+    snprintf(str, sizeof(str), "Fix ice/bond/history: restart file holds %d bond slots of %d values; this run "
+             "has %d values and room for %d bonds per atom", int(list[0]), int(list[1]), nvalues, atom->bond_per_atom);
     error->all(FLERR, str);
   }
+  resize_slots(int(list[0]));   // the layout of the atoms' rows in the file
   created = bigint(list[2]);
   broken = bigint(list[3]);
   tensile = bigint(list[4]);

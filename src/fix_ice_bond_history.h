@@ -1,15 +1,17 @@
 /* LIGGGHTS-ICE: per-bond history of bond_style ice, kept with the atom that stores the bond.
 
-   Internal fix, created by bond_style ice (ID ICE_BOND_HISTORY). Each atom carries
-   bond_per_atom slots of IceBond::NHISTORY doubles, slot m belonging to the atom's m-th bond, so
-   the history migrates with the atom between MPI ranks and is written to restart files. Each
+   Internal fix, created by bond_style ice (ID ICE_BOND_HISTORY). Each atom carries slots of
+   IceBond::NHISTORY doubles, slot m belonging to the atom's m-th bond, so the history migrates
+   with the atom between MPI ranks and is written to restart files; as many slots as the most
+   bonds an atom of the system holds (fit_slots: at the fix's creation, each run's setup,
+   create_ice_bonds and read_restart), not the data file's 'extra bond per atom'. Each
    slot also keeps the ID of its bond's partner, and the atom its own ID: engine commands that
    remove or reorder an atom's bonds between runs (delete_bonds remove moves the last bond into
    the freed place) leave the slots behind, and the rows' next load (match_slots) gives each bond
    its own history again, a new bond an empty one, or stops if the atom IDs have changed.
    During a run the force loop works on a bond-ordered copy instead (rows()), where the atoms'
-   slots lie a kB apart: blocks of BLOCK bonds of the neighbor bond list, value q of entry n at
-   (n / BLOCK) BLOCK nvalues + q BLOCK + n % BLOCK, so that the loop reads and writes memory in
+   slots lie hundreds of bytes apart: blocks of BLOCK bonds of the neighbor bond list, value q
+   of entry n at (n / BLOCK) BLOCK nvalues + q BLOCK + n % BLOCK, so that the loop reads and writes memory in
    sequence and a block's values are the rows of a SIMD batch. The rows are loaded from the
    slots after each neighbor build and stored back before atoms move or are written
    (pre_exchange, the end of a run, restart files), as LAMMPS's fix bond/history does with its
@@ -40,9 +42,11 @@ class FixIceBondHistory : public Fix {
 
   // the atoms' slots: current between runs (and whenever the rows are not loaded); per atom
   // {own ID, the slots' partner IDs (0: empty), the slots}
-  double *slot(int i, int m) { return hist[i] + 1 + maxbond + m * nvalues; }
-  int slots() const { return maxbond; }
+  double *slot(int i, int m) { return hist[i] + 1 + nslots + m * nvalues; }
+  int slots() const { return nslots; }
   void set_slot_zero(int i, int m);
+  void forget_partner(int i, int partner);   // a bond with partner made anew: no old history
+  void fit_slots();                          // collective: slots for the most bonds an atom has
 
   // the bond-ordered rows, loaded after a neighbor build; the caller that changes them says so
   enum { BLOCK = 32 };
@@ -53,9 +57,9 @@ class FixIceBondHistory : public Fix {
   void store_rows();                              // rows -> slots, if changed
   void remove_bonds(const std::vector<int> &n);   // these bond-list entries, everywhere
 
-  void setup_pre_exchange() { store_rows(); }
+  void setup_pre_exchange() { store_rows(); fit_slots(); }
   void pre_exchange() { store_rows(); }
-  void min_setup_pre_exchange() { store_rows(); }
+  void min_setup_pre_exchange() { store_rows(); fit_slots(); }
   void min_pre_exchange() { store_rows(); }
   void post_run();
 
@@ -77,9 +81,9 @@ class FixIceBondHistory : public Fix {
   double memory_usage();
 
  private:
-  int maxbond;    // slots per atom
+  int nslots;     // slots per atom: the most bonds an atom has (fit_slots)
   int nvalues;    // doubles per slot
-  int perAtom;    // 1 + maxbond (IDs) + maxbond * nvalues
+  int perAtom;    // 1 + nslots (IDs) + nslots * nvalues
   double **hist;
   std::vector<double> rows_;   // nvalues per bond-list entry, in blocks
   std::vector<int> slot_;      // bond-list entry -> slot on the atom storing the bond
@@ -91,6 +95,8 @@ class FixIceBondHistory : public Fix {
   int slot_of(int i, int partner) const;
   double &partner_of_slot(int i, int m) { return hist[i][1 + m]; }
   void match_slots(int i);
+  void match_into(int i, const double *old, int old_slots);
+  void resize_slots(int n);
   void map_slots();
   void load_rows();
 };

@@ -8,7 +8,11 @@ Every bond's state (F^n, |F^s|, |M^s|, M^n from compute ice/bond/local, no incre
 before and after each edit:
 - delete_bonds of the bond 1-2 with `remove` (the engine moves the last bond, 1-4, into the
   freed place): the bonds 1-3 and 1-4 keep their state exactly, and 1-2 is gone;
-- create_ice_bonds makes 1-2 again: a new bond, unloaded, beside the others unchanged;
+- create_ice_bonds makes 1-2 again: a new bond, unloaded, beside the others unchanged (the
+  history's slots per atom, fitted to the most bonds an atom holds, shrink from 3 to 2 at the
+  dump's run 0 and grow back to 3 here);
+- the same with no run between delete_bonds and create_ice_bonds (the slots still hold the
+  removed bond's history, in the order before the edit);
 - delete_bonds without `remove` (the bond turned off) and `undo`: the state comes back;
 - a run after the edits continues the loaded bonds as a run without the edit does;
 - delete_atoms of a bonded atom stops the next run with the engine's message naming the
@@ -100,6 +104,10 @@ def main():
               "create_ice_bonds 1-2 again: a new, unloaded bond; the others unchanged")
     lmp.check(sorted(b["off"]) == [(1, 3), (1, 4)] and b["undone"] == rec,
               "delete_bonds without remove turns 1-2 off, undo brings every bond's state back")
+
+    _, _, b = run("delete_bonds pair12 multi remove\ncreate_ice_bonds all 1 0.01\n" + dump("recreated"))
+    lmp.check(b["recreated"] == rec, "delete_bonds remove and create_ice_bonds with no run between: 1-2 new and "
+              "unloaded, 1-3 and 1-4 unchanged %s" % b["recreated"])
 
     # the loaded bonds continue as without the edit
     _, _, ref = run("fix m3 three move linear 0.01 0 0\nrun 20\n" + dump("end"))
