@@ -27,6 +27,12 @@ using namespace IceBond;
 
 static const char HISTORY_ID[] = "ICE_BOND_HISTORY";
 
+// A bond's history rows: in space IceBond::NHISTORY values (r0, fs[3], mb[3], mt, strength, as
+// unpack_history reads them); in the plane (quasi2d) the five a layer can have nonzero.
+enum { P_R0 = 0, P_FS = 1, P_MB = 3, P_STRENGTH = 4 };   // the plane's rows: fs x y, mb z
+static const int PLANE_FROM_SPACE[NHISTORY_PLANE] = {0, 1, 2, 6, 8};   // plane value q: space value
+static const int SPACE_FROM_PLANE[NHISTORY] = {0, 1, 2, -1, -1, -1, 3, -1, 4};   // -1: zero
+
 // The force loop: each step the atoms' kinematics are copied into records of a few doubles
 // (pack_records: one cache line in the plane), then the bonds run in batches of W, one block of
 // the history's rows each, in three passes: the lanes' atoms and coefficients (gather), the
@@ -117,11 +123,6 @@ inline void store_common(const Pack &d, const Pack &fn, const Pack &sigma, const
 
 // The kernel's state of lanes [g, g + LANES) in space and in the plane: from the atoms' records
 // and the history rows, and back (the plane leaves the z components of the force and the axis 0).
-inline Vec2<Pack> load_vec2(const double (*rows)[W], int row, int g)
-{
-  return Vec2<Pack>(load(rows[row] + g), load(rows[row + 1] + g));
-}
-
 inline void store_vec2(const Vec2<Pack> &v, double (*rows)[W], int row, int g)
 {
   store(v[0], rows[row] + g);
@@ -162,10 +163,10 @@ inline void load_state(const Pack *ri, const Pack *rj, const double (*hist)[W], 
   p.wj = rj[R::SPIN];
   p.ri = ri[R::R];
   p.rj = rj[R::R];
-  h.r0 = load(hist[0] + g);
-  h.fs = load_vec2(hist, 1, g);
-  h.mb = load(hist[6] + g);
-  h.strength = load(hist[8] + g);
+  h.r0 = load(hist[P_R0] + g);
+  h.fs = Vec2<Pack>(load(hist[P_FS] + g), load(hist[P_FS + 1] + g));
+  h.mb = load(hist[P_MB] + g);
+  h.strength = load(hist[P_STRENGTH] + g);
 }
 
 inline void store_state(const HistoryT<Pack> &h, const ResultT<Pack> &r, double (*hist)[W], Batch &B, int g)
@@ -183,9 +184,10 @@ inline void store_state(const HistoryT<Pack> &h, const ResultT<Pack> &r, double 
 inline void store_state(const PlaneHistoryT<Pack> &h, const PlaneResultT<Pack> &r, double (*hist)[W], Batch &B,
                         int g)
 {
-  store(h.r0, hist[0] + g);
-  store_vec2(h.fs, hist, 1, g);   // fs_z = 0
-  store(h.mb, hist[6] + g);
+  store(h.r0, hist[P_R0] + g);
+  store(h.fs[0], hist[P_FS] + g);
+  store(h.fs[1], hist[P_FS + 1] + g);
+  store(h.mb, hist[P_MB] + g);
   store_vec2(r.fi, B.res, FI, g);
   store(r.ti, B.res[TI + 2] + g);
   store(r.tj, B.res[TJ + 2] + g);
@@ -389,12 +391,22 @@ FixIceBondHistory *BondIce::history()
                "'N extra bond per atom' with N >= 1 (input/common/empty_box.data has 16)");
   if (ifix < 0) {
     char nvals[32];
-    snprintf(nvals, sizeof(nvals), "%d", int(NHISTORY));
+    snprintf(nvals, sizeof(nvals), "%d", history_values());
     char *args[4] = {(char *) HISTORY_ID, (char *) "all", (char *) "ice/bond/history", nvals};
     modify->add_fix(4, args);
     ifix = modify->find_fix(HISTORY_ID);
   }
   hist_ = static_cast<FixIceBondHistory *>(modify->fix[ifix]);
+  // a history of the other form: bond_style re-issued with the other quasi2d, or a restart file
+  // of it or of a version that kept every bond in the space form
+  if (hist_->values() == NHISTORY && quasi2d_) hist_->change_values(NHISTORY_PLANE, PLANE_FROM_SPACE);
+  if (hist_->values() == NHISTORY_PLANE && !quasi2d_) hist_->change_values(NHISTORY, SPACE_FROM_PLANE);
+  if (hist_->values() != history_values()) {
+    char str[160];
+    snprintf(str, sizeof(str), "Bond style ice: the bond history holds %d values per bond, neither %d (space) "
+             "nor %d (quasi2d)", hist_->values(), int(NHISTORY), int(NHISTORY_PLANE));
+    error->all(FLERR, str);
+  }
   return hist_;
 }
 
@@ -543,7 +555,7 @@ void BondIce::setup_bonds()
   const int *mask = atom->mask;
   for (int n = 0; n < neighbor->nbondlist; n++) {
     const int a = hist_->pair(n)[0], b = hist_->pair(n)[1];
-    double &strength = hist_->value(n, 8);
+    double &strength = hist_->value(n, quasi2d_ ? int(P_STRENGTH) : 8);
     if (strength == 0.0) strength = strength_factor(neighbor->bondlist[n][2], atom->tag[a], atom->tag[b]);
     if (!quasi2d_) continue;
     const double dz = x[b][2] - x[a][2];
@@ -583,7 +595,7 @@ void BondIce::compute_bonds()
   if (nbondlist > 0) pack_records<Plane>();
   for (int first = 0; first < nbondlist; first += W) {
     const int nlanes = std::min(int(W), nbondlist - first);
-    double (*hist)[W] = reinterpret_cast<double (*)[W]>(rows + (size_t) first * NHISTORY);
+    double (*hist)[W] = reinterpret_cast<double (*)[W]>(rows + (size_t) first * (Plane ? NHISTORY_PLANE : NHISTORY));
     gather(first, nlanes);
     step_batch<Plane, Breakable>(B, records_at_, hist, nlanes, uniform, pairing_, dt);
     for (int l = 0; l < nlanes; l++) {
@@ -618,7 +630,10 @@ void BondIce::compute_bonds()
 History BondIce::row_history(int n) const
 {
   double v[NHISTORY];
-  for (int q = 0; q < NHISTORY; q++) v[q] = hist_->value(n, q);
+  for (int q = 0; q < NHISTORY; q++) {
+    const int p = quasi2d_ ? SPACE_FROM_PLANE[q] : q;
+    v[q] = p >= 0 ? hist_->value(n, p) : 0.0;
+  }
   History h;
   unpack_history(v, h);
   return h;

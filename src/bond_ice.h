@@ -62,6 +62,7 @@ class BondIce : public Bond {
   const std::vector<IceBreakEvent> &event_log() const { return event_log_; }
   void bond_values(int n, IceBondValues &out);   // entry n of neighbor->bondlist, now
   bool quasi2d() const { return quasi2d_; }
+  int history_values() const { return quasi2d_ ? IceBond::NHISTORY_PLANE : IceBond::NHISTORY; }   // per bond
   // fix ice/contact/energy reads the contacts' forces and torques on the atoms where the bonds'
   // compute starts: the engine clears the forces before the pair style and adds the bonds'
   // after it, and the atoms still have the velocities that moved them.

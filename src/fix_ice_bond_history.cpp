@@ -88,11 +88,13 @@ void FixIceBondHistory::match_slots(int i)
   for (int m = 0; m < nslots && same; m++) same = partner_of_slot(i, m) == (m < nbond ? double(partner[m]) : 0.0);
   if (same) return;
   const std::vector<double> old(hist[i], hist[i] + perAtom);
-  match_into(i, old.data(), nslots);
+  match_into(i, old.data(), nslots, nvalues, NULL);
 }
 
-// atom i's row from its row old, laid out with old_slots slots (the IDs, then the values)
-void FixIceBondHistory::match_into(int i, const double *old, int old_slots)
+// atom i's row from its row old, laid out with old_slots slots of old_values values (the IDs,
+// then the values); value q of a slot is the old slot's value from[q] (-1: 0; from NULL: the
+// same value, 0 beyond old_values)
+void FixIceBondHistory::match_into(int i, const double *old, int old_slots, int old_values, const int *from)
 {
   const int *partner = atom->bond_atom[i], nbond = atom->num_bond[i];
   if (old[0] != 0.0 && old[0] != double(atom->tag[i])) {
@@ -115,7 +117,11 @@ void FixIceBondHistory::match_into(int i, const double *old, int old_slots)
     double *h = slot(i, m);
     if (m < nbond && k < old_slots) {
       taken[k] = true;
-      memcpy(h, &old[1 + old_slots + k * nvalues], nvalues * sizeof(double));
+      const double *o = &old[1 + old_slots + k * old_values];
+      for (int q = 0; q < nvalues; q++) {
+        const int p = from ? from[q] : (q < old_values ? q : -1);
+        h[q] = p >= 0 ? o[p] : 0.0;
+      }
     } else {
       memset(h, 0, nvalues * sizeof(double));   // a new bond, or no bond
     }
@@ -136,17 +142,30 @@ void FixIceBondHistory::fit_slots()
 // n slots per atom, each atom's bonds keeping their history (matched by partner ID)
 void FixIceBondHistory::resize_slots(int n)
 {
-  if (n == nslots) return;
+  if (n != nslots) relayout(n, nvalues, NULL);
+}
+
+// values per slot: n, value q of each slot from its value from[q] (-1: 0), e.g. when the bond
+// style changes between its plane and its space form
+void FixIceBondHistory::change_values(int n, const int *from)
+{
+  if (n != nvalues) relayout(nslots, n, from);
+}
+
+// the atoms' rows laid out anew with n_slots slots of n_values values (match_into)
+void FixIceBondHistory::relayout(int n_slots, int n_values, const int *from)
+{
   store_rows();
   double **old = hist;
-  const int old_slots = nslots;
+  const int old_slots = nslots, old_values = nvalues;
   hist = NULL;
-  nslots = n;
+  nslots = n_slots;
+  nvalues = n_values;
   perAtom = 1 + nslots + nslots * nvalues;
   grow_arrays(atom->nmax);
-  for (int i = 0; i < atom->nlocal; i++) match_into(i, old[i], old_slots);
+  for (int i = 0; i < atom->nlocal; i++) match_into(i, old[i], old_slots, old_values, from);
   memory->destroy(old);
-  loaded_ = false;   // the rows' map to the slots is of the old layout
+  loaded_ = false;   // the rows are of the old layout
 }
 
 // a bond (re)made with partner: whatever history atom i's slots keep of an earlier bond with it
@@ -308,13 +327,13 @@ void FixIceBondHistory::write_restart(FILE *fp)
 void FixIceBondHistory::restart(char *buf)
 {
   const double *list = ice_restart_read(buf, 7, "Fix ice/bond/history", id, error);
-  if (int(list[1]) != nvalues || int(list[0]) < 1 || int(list[0]) > atom->bond_per_atom) {
+  if (int(list[1]) < 1 || int(list[0]) < 1 || int(list[0]) > atom->bond_per_atom) {
     char str[256];
-    snprintf(str, sizeof(str), "Fix ice/bond/history: restart file holds %d bond slots of %d values; this run "
-             "has %d values and room for %d bonds per atom", int(list[0]), int(list[1]), nvalues, atom->bond_per_atom);
+    snprintf(str, sizeof(str), "Fix ice/bond/history: restart file holds %d bond slots of %d values; this system "
+             "has room for %d bonds per atom", int(list[0]), int(list[1]), atom->bond_per_atom);
     error->all(FLERR, str);
   }
-  resize_slots(int(list[0]));   // the layout of the atoms' rows in the file
+  relayout(int(list[0]), int(list[1]), NULL);   // the layout of the atoms' rows in the file
   created = bigint(list[2]);
   broken = bigint(list[3]);
   tensile = bigint(list[4]);

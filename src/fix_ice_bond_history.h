@@ -1,7 +1,7 @@
 /* LIGGGHTS-ICE: per-bond history of bond_style ice, kept with the atom that stores the bond.
 
    Internal fix, created by bond_style ice (ID ICE_BOND_HISTORY). Each atom carries slots of
-   IceBond::NHISTORY doubles, slot m belonging to the atom's m-th bond, so the history migrates
+   the bond style's values (BondIce::history_values()), slot m belonging to the atom's m-th bond, so the history migrates
    with the atom between MPI ranks and is written to restart files; as many slots as the most
    bonds an atom of the system holds (fit_slots: at the fix's creation, each run's setup,
    create_ice_bonds and read_restart), not the data file's 'extra bond per atom'. Each
@@ -44,6 +44,8 @@ class FixIceBondHistory : public Fix {
   // {own ID, the slots' partner IDs (0: empty), the slots}
   double *slot(int i, int m) { return hist[i] + 1 + nslots + m * nvalues; }
   int slots() const { return nslots; }
+  int values() const { return nvalues; }
+  void change_values(int n, const int *from);   // value q of each slot from value from[q]
   void set_slot_zero(int i, int m);
   void forget_partner(int i, int partner);   // a bond with partner made anew: no old history
   void fit_slots();                          // collective: slots for the most bonds an atom has
@@ -95,8 +97,9 @@ class FixIceBondHistory : public Fix {
   int slot_of(int i, int partner) const;
   double &partner_of_slot(int i, int m) { return hist[i][1 + m]; }
   void match_slots(int i);
-  void match_into(int i, const double *old, int old_slots);
+  void match_into(int i, const double *old, int old_slots, int old_values, const int *from);
   void resize_slots(int n);
+  void relayout(int n_slots, int n_values, const int *from);
   void map_slots();
   void load_rows();
 };

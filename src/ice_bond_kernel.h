@@ -52,7 +52,9 @@ template <typename T> struct HistoryT {
   T strength;   // this bond's strength factor (1 = the type's strength)
 };
 typedef HistoryT<double> History;
-enum { NHISTORY = 9 };  // r0, fs[3], mb[3], mt, strength: doubles per bond in the engine
+// doubles per bond in the engine: r0, fs[3], mb[3], mt, strength; in a layer (quasi2d) only
+// r0, fs_x, fs_y, mb_z, strength (the rest is 0)
+enum { NHISTORY = 9, NHISTORY_PLANE = 5 };
 
 inline void unpack_history(const double *h, History &s)
 {

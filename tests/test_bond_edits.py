@@ -17,6 +17,10 @@ before and after each edit:
 - a run after the edits continues the loaded bonds as a run without the edit does;
 - delete_atoms of a bonded atom stops the next run with the engine's message naming the
   missing bond atoms (not a crash, not silence).
+The same four spheres as a layer (z = 0, moved and spun in the plane, fix ice/2d): bond_style
+ice re-issued with quasi2d no and back between runs turns the history from its plane form (5
+values a bond) into the space form (9) and back, and the bonds go on as in one quasi2d run (to
+the round-off of the two kernels' arithmetic).
 """
 import os
 import tempfile
@@ -58,6 +62,34 @@ fix m4 four move linear 0 0 0
 """
 
 
+PLANE = lmp.EMPTY_SCENE + """change_box all x final -0.5 0.5 y final -0.5 0.5 z final -0.5 0.5
+create_atoms 1 single 0.0 0.0 0.0
+create_atoms 1 single 0.1 0.0 0.0
+create_atoms 1 single 0.0 0.1 0.0
+create_atoms 1 single -0.1 0.0 0.0
+set atom * diameter 0.1 density 922.5
+include input/common/contact.in
+bond_style ice quasi2d yes breakage no
+bond_coeff 1 ${{kn}} ${{ks}} ${{sigma_max}} ${{tau_max}}
+create_ice_bonds all 1 0.01
+group one id 1
+group two id 2
+group three id 3
+group four id 4
+fix m1 one move linear 0 0 0
+fix m2 two move linear 0.001 0.02 0
+fix m3 three move linear -0.03 -0.002 0
+fix m4 four move linear -0.004 -0.01 0
+fix plane all ice/2d
+timestep ${{dt}}
+compute bl all ice/bond/local id1 id2 fn fs mb mt
+set atom 2 omegaz 0.5
+set atom 3 omegaz -0.4
+set atom 4 omegaz -0.2
+{runs}
+"""
+
+
 def dump(name):
     return ("dump {0} all local 1 ${{out}}/{0}.txt c_bl[1] c_bl[2] c_bl[3] c_bl[4] c_bl[5] c_bl[6]\n"
             "dump_modify {0} format \"%.17g %.17g %.17g %.17g %.17g %.17g\"\nrun 0\nundump {0}\n").format(name)
@@ -74,10 +106,10 @@ def bonds(path):
     return out
 
 
-def run(edits, check=True):
+def run(edits, check=True, deck=DECK):
     with tempfile.TemporaryDirectory() as out, \
             tempfile.NamedTemporaryFile("w", suffix=".in", dir=lmp.ROOT, delete=False) as f:
-        f.write(DECK.format(edits=edits))
+        f.write(deck.format(edits=edits, runs=edits))
         f.close()
         try:
             rc, text = lmp.run(os.path.relpath(f.name, lmp.ROOT), {"out": out}, check=check)
@@ -114,6 +146,17 @@ def main():
     _, _, edited = run("delete_bonds pair12 multi remove\nfix m3 three move linear 0.01 0 0\nrun 20\n" + dump("end"))
     lmp.check(all(edited["end"][k] == ref["end"][k] for k in [(1, 3), (1, 4)]),
               "20 more steps after removing 1-2: 1-3 and 1-4 as in the run without the edit")
+
+    # the plane's history in the space form and back
+    def style(quasi2d):
+        return "bond_style ice quasi2d %s breakage no\nbond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}\n" % quasi2d
+    _, _, one = run("run 150\n" + dump("end"), deck=PLANE)
+    _, _, switched = run("run 50\n" + style("no") + "run 50\n" + style("yes") + "run 50\n" + dump("end"), deck=PLANE)
+    a, b = one["end"], switched["end"]
+    worst = max(abs(b[k][q] - a[k][q]) / max(abs(x) for x in a[k]) for k in a for q in range(4)) if sorted(a) == sorted(b) else 1.0
+    lmp.check(len(a) == 3 and all(abs(v[1]) > 0 and v[2] > 0 for v in a.values()) and worst < 1e-9,
+              "quasi2d yes -> no -> yes between runs: each bond's state as in one quasi2d run (largest difference "
+              "%.1e of the bond's largest value)" % worst)
 
     group3 = "group gone id 3\ndelete_atoms group gone\nrun 1\n"
     rc, text, _ = run(group3, check=False)
