@@ -203,29 +203,32 @@ inline void step(const CoeffsT<T> &c, int pairing, const KinematicsT<T> &p, doub
   // normal force (Eq. 4)
   const T fn = c.kn * sec.A * (h.r0 - d);
 
-  // the pair at mid-step, and the turn of the bond's frame over the step
-  const Vec3<T> dv = p.vj - p.vi;
-  const Vec3<T> D = del - T(0.5 * dt) * dv;
-  const T inv_dmid = T(1.0) / sqrt(dot(D, D));
-  const Vec3<T> nm = D * inv_dmid;
-  const Vec3<T> turn = T(dt) * ((nm.cross(dv) * inv_dmid) + dot(Vec3<T>(T(0.5) * (p.wi + p.wj)), nm) * nm);
-  rotate(h.fs, turn);
-  rotate(h.mb, turn);
+  if (dt != 0.0) {   // dt = 0 (a run's setup) re-evaluates the stored state: a run split or
+                     // restarted there goes on with the same bits as one run
+    // the pair at mid-step, and the turn of the bond's frame over the step
+    const Vec3<T> dv = p.vj - p.vi;
+    const Vec3<T> D = del - T(0.5 * dt) * dv;
+    const T inv_dmid = T(1.0) / sqrt(dot(D, D));
+    const Vec3<T> nm = D * inv_dmid;
+    const Vec3<T> turn = T(dt) * ((nm.cross(dv) * inv_dmid) + dot(Vec3<T>(T(0.5) * (p.wi + p.wj)), nm) * nm);
+    rotate(h.fs, turn);
+    rotate(h.mb, turn);
 
-  // shear force (Eqs. 5-6): velocity of the contact point of j relative to i's, normal to the
-  // axis; the point divides the bond in the ratio of the radii (contact_offset)
-  const T inv_rsum = T(1.0) / (p.ri + p.rj);
-  const Vec3<T> wc = (p.ri * p.wi + p.rj * p.wj) * inv_rsum;
-  const Vec3<T> vt = normal_part(Vec3<T>(dv - wc.cross(D)), nm);
-  h.fs = normal_part(Vec3<T>(h.fs - T(c.ks * sec.A * dt) * vt), n);
+    // shear force (Eqs. 5-6): velocity of the contact point of j relative to i's, normal to the
+    // axis; the point divides the bond in the ratio of the radii (contact_offset)
+    const T inv_rsum = T(1.0) / (p.ri + p.rj);
+    const Vec3<T> wc = (p.ri * p.wi + p.rj * p.wj) * inv_rsum;
+    const Vec3<T> vt = normal_part(Vec3<T>(dv - wc.cross(D)), nm);
+    h.fs = normal_part(Vec3<T>(h.fs - T(c.ks * sec.A * dt) * vt), n);
 
-  // moments (Eqs. 7-8) from the relative rotation increment
-  const T kb = (pairing == SEED) ? c.ks : c.kn;
-  const T kt = (pairing == SEED) ? c.kn : c.ks;
-  const Vec3<T> wrel = p.wj - p.wi;
-  const T wn = dot(wrel, nm);
-  h.mb = normal_part(Vec3<T>(h.mb - T(kb * sec.I * dt) * (wrel - wn * nm)), n);
-  h.mt -= kt * sec.J * dt * wn;
+    // moments (Eqs. 7-8) from the relative rotation increment
+    const T kb = (pairing == SEED) ? c.ks : c.kn;
+    const T kt = (pairing == SEED) ? c.kn : c.ks;
+    const Vec3<T> wrel = p.wj - p.wi;
+    const T wn = dot(wrel, nm);
+    h.mb = normal_part(Vec3<T>(h.mb - T(kb * sec.I * dt) * (wrel - wn * nm)), n);
+    h.mt -= kt * sec.J * dt * wn;
+  }
 
   T sigma(0.0), tau(0.0);
   if (Breakable) stresses(sec, fn, h, sigma, tau);
@@ -276,7 +279,8 @@ template <typename T> inline T dot2(const Vec2<T> &a, const Vec2<T> &b) { return
 // is about z, and exact here), its shear rate at mid-step, normal to the mid-step axis D and
 // projected onto the new one, ((v_j - v_i) . t_D - w_c |D|) (n_D . n) with w_c = (r_i w_i +
 // r_j w_j) / (r_i + r_j), i.e. (D . n) ((v_j - v_i) . (e_z x D) / |D|^2 - w_c) without a root,
-// and the torques n x F_i - M = -c_i F^s - M^s on i, -c_j F^s + M^s on j.
+// and the torques as step() forms them from the stored shear force, c_i (n x F_i) . e_z - M^s on
+// i and c_j (n x F_i) . e_z + M^s on j (= -c_i F^s - M^s, -c_j F^s + M^s).
 template <bool Breakable, typename T>
 inline void step_plane(const CoeffsT<T> &c, int pairing, const PlaneKinematicsT<T> &p, double dt,
                        PlaneHistoryT<T> &h, PlaneResultT<T> &out)
@@ -292,30 +296,36 @@ inline void step_plane(const CoeffsT<T> &c, int pairing, const PlaneKinematicsT<
 
   const T fn = c.kn * sec.A * (h.r0 - d);                                   // Eq. 4
 
-  const Vec2<T> dv = p.vj - p.vi;
-  const Vec2<T> D = del - T(0.5 * dt) * dv;                                 // the pair at mid-step
-  const T along = dot2(h.fs, t), mag = sqrt(dot2(h.fs, h.fs));
-  T fs = select(along > 0.0, mag, select(along < 0.0, -mag, T(0.0)));       // onto the new axis
-  const T wc = (p.ri * p.wi + p.rj * p.wj) * (1.0 / (p.ri + p.rj));
-  const T rate = dot2(D, n) * ((D[0] * dv[1] - D[1] * dv[0]) * (1.0 / dot2(D, D)) - wc);
-  fs -= T(c.ks * sec.A * dt) * rate;                                        // Eqs. 5-6
-  h.fs = fs * t;
-
-  const T kb = (pairing == SEED) ? c.ks : c.kn;
-  h.mb -= T(kb * sec.I * dt) * (p.wj - p.wi);                               // Eq. 7
+  T fs_len;   // |F^s|
+  if (dt != 0.0) {   // as in step(): dt = 0 leaves the stored state as it is
+    const Vec2<T> dv = p.vj - p.vi;
+    const Vec2<T> D = del - T(0.5 * dt) * dv;                               // the pair at mid-step
+    const T along = dot2(h.fs, t), mag = sqrt(dot2(h.fs, h.fs));
+    T fs = select(along > 0.0, mag, select(along < 0.0, -mag, T(0.0)));     // onto the new axis
+    const T wc = (p.ri * p.wi + p.rj * p.wj) * (1.0 / (p.ri + p.rj));
+    const T rate = dot2(D, n) * ((D[0] * dv[1] - D[1] * dv[0]) * (1.0 / dot2(D, D)) - wc);
+    fs -= T(c.ks * sec.A * dt) * rate;                                      // Eqs. 5-6
+    h.fs = fs * t;
+    fs_len = fabs(fs);
+    const T kb = (pairing == SEED) ? c.ks : c.kn;
+    h.mb -= T(kb * sec.I * dt) * (p.wj - p.wi);                             // Eq. 7
+  } else {
+    fs_len = sqrt(dot2(h.fs, h.fs));
+  }
 
   T sigma(0.0), tau(0.0);
   if (Breakable) {
     sigma = -fn * sec.invA + fabs(h.mb) * sec.R_over_I;                     // Eq. 9
-    tau = fabs(fs) * sec.invA;                                              // Eq. 10
+    tau = fs_len * sec.invA;                                                // Eq. 10
   }
   judge<Breakable>(c, h.strength, d, fn, sigma, tau, out);
   out.n = n;
   const T ci = contact_offset(d, p.ri, p.rj);
   const T cj = d - ci;
-  out.fi = -(fn * n + fs * t);
-  out.ti = -ci * fs - h.mb;
-  out.tj = -cj * fs + h.mb;
+  out.fi = -(fn * n + h.fs);
+  const T lever = n[0] * out.fi[1] - n[1] * out.fi[0];   // (n x F_i) . e_z, from the stored F^s
+  out.ti = ci * lever - h.mb;
+  out.tj = cj * lever + h.mb;
 }
 
 // Linear response of the bond (plus, optionally, a touching contact's springs kcn, kcs) to small

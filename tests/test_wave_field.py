@@ -58,10 +58,10 @@ f2, _ = frames(2)
 same = all(np.allclose(a[2][np.argsort(a[1])], b[2][np.argsort(b[1])], atol=1e-9) for a, b in zip(f1, f2))
 lmp.check(len(f2) == len(f1) and same, "the same displacements on 2 ranks")
 
-# the same deck with the wave fix defined after fix nve/sphere
+# the same deck with the wave fix defined after the integrator (fix ice/2d integrate yes)
 lines = open(os.path.join(lmp.ROOT, "input", "wave", "wave.in")).read().splitlines()
 wave = next(i for i, l in enumerate(lines) if l.startswith("fix wave "))
-nve = next(i for i, l in enumerate(lines) if l.startswith("fix nve "))
+nve = next(i for i, l in enumerate(lines) if l.startswith("fix nve ") or "\"fix nve " in l)   # the integrator
 lines.insert(nve, lines.pop(wave))
 after = os.path.join(OUT, "wave_after_nve.in")
 open(after, "w").write("\n".join(lines) + "\n")
