@@ -45,3 +45,7 @@ with open(split, "w") as f:
 ref, _ = run("fused_straight", integrator="fused", bonds="yes", steps=10000)
 new, _ = run("fused_split", deck=os.path.relpath(split, lmp.ROOT), integrator="fused", bonds="yes", steps=5000, specimen=spec)
 lmp.check(new == ref, "fix ice/2d integrate yes, bonded: run 5000 + run 5000 = run 10000, to the last bit")
+restart = os.path.join(OUT, "mid.restart")
+run("fused_half", integrator="fused", bonds="yes", steps=5000, save="yes", restart_file=restart)
+new, _ = run("fused_resumed", deck="tests/decks/noisy_resume.in", integrator="fused", steps=5000, restart_file=restart)
+lmp.check(new == ref, "fix ice/2d integrate yes, bonded: 5000 steps + restart + 5000 = 10000 straight, to the last bit")
