@@ -111,6 +111,17 @@ void FixIce2D::zero_out_of_plane()
   }
 }
 
+// v_x, v_y and omega_z of atom i by half a step of its force and torque, as fix nve/sphere
+// (dtfrotate = dtf / INERTIA)
+static inline void half_kick(int i, double dtf, double dtfrotate, double **v, double **f, double **omega,
+                             double **torque, const double *radius, const double *rmass)
+{
+  const double dtfm = dtf / rmass[i];
+  v[i][0] += dtfm * f[i][0];
+  v[i][1] += dtfm * f[i][1];
+  omega[i][2] += dtfrotate / (radius[i] * radius[i] * rmass[i]) * torque[i][2];
+}
+
 // fix nve/sphere's first half step and drift, in the plane
 void FixIce2D::initial_integrate(int)
 {
@@ -120,12 +131,9 @@ void FixIce2D::initial_integrate(int)
   const double dtfrotate = dtf / INERTIA;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / rmass[i];
-    v[i][0] += dtfm * f[i][0];
-    v[i][1] += dtfm * f[i][1];
+    half_kick(i, dtf, dtfrotate, v, f, omega, torque, radius, rmass);
     x[i][0] += dtv * v[i][0];
     x[i][1] += dtv * v[i][1];
-    omega[i][2] += dtfrotate / (radius[i] * radius[i] * rmass[i]) * torque[i][2];
   }
 }
 
@@ -138,11 +146,8 @@ void FixIce2D::final_integrate()
   const double dtfrotate = dtf / INERTIA;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double dtfm = dtf / rmass[i];
-    v[i][0] += dtfm * f[i][0];
-    v[i][1] += dtfm * f[i][1];
+    half_kick(i, dtf, dtfrotate, v, f, omega, torque, radius, rmass);
     v[i][2] = f[i][2] = 0.0;
-    omega[i][2] += dtfrotate / (radius[i] * radius[i] * rmass[i]) * torque[i][2];
     omega[i][0] = omega[i][1] = 0.0;
     torque[i][0] = torque[i][1] = 0.0;
   }

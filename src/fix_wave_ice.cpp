@@ -20,6 +20,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <cstring>
 #include "atom.h"
 #include "comm.h"
@@ -28,7 +29,7 @@
 #include "ice_args.h"
 #include "ice_restart_section.h"
 #include "ice_wave_phase.h"
-#include "neighbor.h"
+#include "memory.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -36,7 +37,7 @@ using namespace FixConst;
 
 FixWaveIce::FixWaveIce(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), ramp(0.0), phase0(0.0), origin(update->ntimestep), work(0.0),
-  work_ahead(0.0), anchored_(-1), last_imposed(-1)
+  work_ahead(0.0), phase_(NULL), last_imposed(-1)
 {
   if (narg < 6) error->all(FLERR, "Illegal fix wave/ice command: expected 'fix ID group wave/ice A2 k2 omega [ramp T] [phase P]'");
   amplitude = ice_number(error, "fix wave/ice", "A2", arg[3]);
@@ -61,6 +62,18 @@ FixWaveIce::FixWaveIce(LAMMPS *lmp, int narg, char **arg) :
   global_freq = 1;
   extscalar = extvector = 0;
   time_integrate = 0;   // sets v_y only; the integrator (fix nve/sphere) moves the atoms
+  restart_peratom = 1;
+  grow_arrays(atom->nmax);
+  atom->add_callback(0);
+  atom->add_callback(1);
+  for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+}
+
+FixWaveIce::~FixWaveIce()
+{
+  atom->delete_callback(id, 0);
+  atom->delete_callback(id, 1);
+  memory->destroy(phase_);
 }
 
 int FixWaveIce::setmask()
@@ -79,10 +92,10 @@ double FixWaveIce::wave_time(bigint step) const
 }
 
 // v_y of the group at wave time t, a trig(phi), phi = k x + b, the time factors once per call;
-// sin and cos of each particle's phase are turned from the last step's (IceWavePhase::advance)
-// and evaluated anew every ANCHOR_EVERY steps, after the atoms were reordered (a neighbor list
-// build: migration, sorting) and where the phase jumped by more than MAX_STEP; the work of the
-// imposition (see the header) with the cancelled f_y kept by post_force()
+// sin and cos of each particle's phase are turned from its last imposition's
+// (IceWavePhase::advance) and evaluated anew at every ANCHOR_EVERY-th step since the fix started,
+// for an atom without a last phase and where the phase jumped by more than MAX_STEP; the work of
+// the imposition (see the header) with the cancelled f_y kept by post_force()
 void FixWaveIce::impose(double t, bool count_work)
 {
   double **x = atom->x, **v = atom->v;
@@ -97,27 +110,20 @@ void FixWaveIce::impose(double t, bool count_work)
     a = amplitude * omega;
     b = phase0 - omega * t;
   }
-  const bigint step = update->ntimestep;
-  const bool anchor = anchored_ < 0 || step - anchored_ >= IceWavePhase::ANCHOR_EVERY || neighbor->ago == 0 ||
-                      (int) phi_.size() != nlocal;
-  if (anchor) {
-    sin_.resize(nlocal);
-    cos_.resize(nlocal);
-    phi_.resize(nlocal);
-    anchored_ = step;
-  }
+  const bool anchor = (update->ntimestep - origin) % IceWavePhase::ANCHOR_EVERY == 0;
   const double half_dt = 0.5 * update->dt;
   double dw = 0.0, ahead = 0.0;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    const double phi = k * x[i][0] + b, delta = phi - phi_[i];
-    if (anchor || std::fabs(delta) > IceWavePhase::MAX_STEP) {
-      sin_[i] = std::sin(phi);
-      cos_[i] = std::cos(phi);
+    double *p = phase_[i];
+    const double phi = k * x[i][0] + b, delta = phi - p[PHI];
+    if (anchor || !(std::fabs(delta) <= IceWavePhase::MAX_STEP)) {   // NaN: no last phase
+      p[SIN] = std::sin(phi);
+      p[COS] = std::cos(phi);
     } else
-      IceWavePhase::advance(sin_[i], cos_[i], delta);
-    phi_[i] = phi;
-    const double vnew = a * (ramping ? cos_[i] : sin_[i]);
+      IceWavePhase::advance(p[SIN], p[COS], delta);
+    p[PHI] = phi;
+    const double vnew = a * (ramping ? p[COS] : p[SIN]);
     const double vold = v[i][1];
     dw += (0.5 * mass_of(i) * (vnew - vold) - fy_[i] * half_dt) * (vnew + vold);
     ahead += fy_[i] * vnew;
@@ -198,4 +204,57 @@ void FixWaveIce::restart(char *buf)
   origin = bigint(list[0]);
   work = comm->me == 0 ? list[1] : 0.0;   // summed over the ranks when asked for
   last_imposed = update->ntimestep;       // the file's v_y is imposed: setup counts no work
+}
+
+void FixWaveIce::grow_arrays(int nmax)
+{
+  memory->grow(phase_, nmax, NPHASE, "wave/ice:phase");
+}
+
+void FixWaveIce::copy_arrays(int i, int j, int)
+{
+  for (int q = 0; q < NPHASE; q++) phase_[j][q] = phase_[i][q];
+}
+
+void FixWaveIce::set_arrays(int i)
+{
+  phase_[i][SIN] = phase_[i][COS] = 0.0;
+  phase_[i][PHI] = std::numeric_limits<double>::quiet_NaN();
+}
+
+int FixWaveIce::pack_exchange(int i, double *buf)
+{
+  for (int q = 0; q < NPHASE; q++) buf[q] = phase_[i][q];
+  return NPHASE;
+}
+
+int FixWaveIce::unpack_exchange(int nlocal, double *buf)
+{
+  for (int q = 0; q < NPHASE; q++) phase_[nlocal][q] = buf[q];
+  return NPHASE;
+}
+
+int FixWaveIce::pack_restart(int i, double *buf)
+{
+  buf[0] = NPHASE + 1;
+  for (int q = 0; q < NPHASE; q++) buf[1 + q] = phase_[i][q];
+  return NPHASE + 1;
+}
+
+void FixWaveIce::unpack_restart(int nlocal, int nth)
+{
+  double **extra = atom->extra;
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
+  if (static_cast<int>(extra[nlocal][m]) != NPHASE + 1)
+    error->one(FLERR, "Fix wave/ice: the per-atom restart data has another size than this version's phases");
+  for (int q = 0; q < NPHASE; q++) phase_[nlocal][q] = extra[nlocal][m + 1 + q];
+}
+
+int FixWaveIce::size_restart(int) { return NPHASE + 1; }
+int FixWaveIce::maxsize_restart() { return NPHASE + 1; }
+
+double FixWaveIce::memory_usage()
+{
+  return double(atom->nmax) * NPHASE * sizeof(double) + fy_.capacity() * sizeof(double);
 }

@@ -18,6 +18,7 @@ namespace LAMMPS_NS {
 class FixWaveIce : public Fix {
  public:
   FixWaveIce(class LAMMPS *, int, char **);
+  ~FixWaveIce();
   int setmask();
   void init();
   void setup(int);
@@ -27,6 +28,16 @@ class FixWaveIce : public Fix {
   double compute_vector(int);
   void write_restart(FILE *);
   void restart(char *);
+  void grow_arrays(int);
+  void copy_arrays(int, int, int);
+  void set_arrays(int);
+  int pack_exchange(int, double *);
+  int unpack_exchange(int, double *);
+  int pack_restart(int, double *);
+  void unpack_restart(int, int);
+  int size_restart(int);
+  int maxsize_restart();
+  double memory_usage();
 
  private:
   double amplitude, k, omega, ramp, phase0;
@@ -34,8 +45,11 @@ class FixWaveIce : public Fix {
   double work;     // this rank's share of the work of the imposed motion
   double work_ahead; // its part for the half step after the last imposition
   std::vector<double> fy_;   // the f_y that post_force cancelled, for the work
-  std::vector<double> sin_, cos_, phi_;   // per local atom: sin and cos of its phase phi (ice_wave_phase.h)
-  bigint anchored_;          // the step of the last exact evaluation (-1: none)
+  // per atom: sin phi, cos phi and phi of its last imposition (ice_wave_phase.h; phi NaN: none
+  // yet), kept with the atom (migration, sorting, restart files), so that the sines go on
+  // alike whether a run is split, restarted or neither
+  enum { SIN, COS, PHI, NPHASE };
+  double **phase_;
   bigint last_imposed;       // step of the last imposition
 
   double mass_of(int i) const;

@@ -60,6 +60,12 @@ def make_packing(path, width, height, seed, layers=1):
     return path
 
 
+def dump_atoms(path):
+    """The atoms' lines of a write_dump file, as written (with %.17g: every bit)."""
+    lines = open(path).read().splitlines()
+    return lines[lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS"))) + 1:]
+
+
 def data_box(path):
     """The box lengths (x, y, z) of a data file's header."""
     lengths = {}

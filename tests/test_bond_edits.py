@@ -26,21 +26,24 @@ import os
 import tempfile
 import lmp
 
-DECK = lmp.EMPTY_SCENE + """change_box all x final -0.5 0.5 y final -0.5 0.5 z final -0.5 0.5
+# four spheres, atom 1 touching the others; {style}: the bond style's options
+SPHERES = lmp.EMPTY_SCENE + """change_box all x final -0.5 0.5 y final -0.5 0.5 z final -0.5 0.5
 create_atoms 1 single 0.0 0.0 0.0
 create_atoms 1 single 0.1 0.0 0.0
 create_atoms 1 single 0.0 0.1 0.0
 create_atoms 1 single -0.1 0.0 0.0
 set atom * diameter 0.1 density 922.5
 include input/common/contact.in
-bond_style ice breakage no
+bond_style ice {style}breakage no
 bond_coeff 1 ${{kn}} ${{ks}} ${{sigma_max}} ${{tau_max}}
 create_ice_bonds all 1 0.01
 group one id 1
 group two id 2
 group three id 3
 group four id 4
-group pair12 id 1 2
+"""
+
+DECK = SPHERES.replace("{style}", "") + """group pair12 id 1 2
 fix m1 one move linear 0 0 0
 fix m2 two move linear 0.001 0.02 0.003
 fix m3 three move linear -0.03 -0.002 0.01
@@ -61,22 +64,8 @@ fix m4 four move linear 0 0 0
 {edits}
 """
 
-
-PLANE = lmp.EMPTY_SCENE + """change_box all x final -0.5 0.5 y final -0.5 0.5 z final -0.5 0.5
-create_atoms 1 single 0.0 0.0 0.0
-create_atoms 1 single 0.1 0.0 0.0
-create_atoms 1 single 0.0 0.1 0.0
-create_atoms 1 single -0.1 0.0 0.0
-set atom * diameter 0.1 density 922.5
-include input/common/contact.in
-bond_style ice quasi2d yes breakage no
-bond_coeff 1 ${{kn}} ${{ks}} ${{sigma_max}} ${{tau_max}}
-create_ice_bonds all 1 0.01
-group one id 1
-group two id 2
-group three id 3
-group four id 4
-fix m1 one move linear 0 0 0
+# the same spheres as a layer, moved and spun in the plane
+PLANE = SPHERES.replace("{style}", "quasi2d yes ") + """fix m1 one move linear 0 0 0
 fix m2 two move linear 0.001 0.02 0
 fix m3 three move linear -0.03 -0.002 0
 fix m4 four move linear -0.004 -0.01 0
@@ -86,7 +75,7 @@ compute bl all ice/bond/local id1 id2 fn fs mb mt
 set atom 2 omegaz 0.5
 set atom 3 omegaz -0.4
 set atom 4 omegaz -0.2
-{runs}
+{edits}
 """
 
 
@@ -109,7 +98,7 @@ def bonds(path):
 def run(edits, check=True, deck=DECK):
     with tempfile.TemporaryDirectory() as out, \
             tempfile.NamedTemporaryFile("w", suffix=".in", dir=lmp.ROOT, delete=False) as f:
-        f.write(deck.format(edits=edits, runs=edits))
+        f.write(deck.format(edits=edits))
         f.close()
         try:
             rc, text = lmp.run(os.path.relpath(f.name, lmp.ROOT), {"out": out}, check=check)

@@ -17,14 +17,8 @@ os.makedirs(OUT, exist_ok=True)
 spec = lmp.make_packing(os.path.join(OUT, "layer.data"), 2.0, 0.5, 3)
 
 
-def atoms(path):
-    """The atoms' lines of a write_dump file, as written (%.17g: every bit)."""
-    lines = open(path).read().splitlines()
-    return lines[lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS"))) + 1:]
-
-
 def same(a, b):
-    return atoms(a) == atoms(b) and len(atoms(a)) > 0
+    return lmp.dump_atoms(a) == lmp.dump_atoms(b) and len(lmp.dump_atoms(a)) > 0
 
 
 def run(name, deck="tests/decks/noisy_layer.in", np=1, **v):

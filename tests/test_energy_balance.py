@@ -18,7 +18,9 @@ ice/contact/energy), but for the time integration.
            falls with dt (second order: more than 2.5x at dt/2)
   restart  the elastic run to tau = 0.5 with write_restart appended, continued from its
            restart file (tests/decks/wave_resume.in) to tau = 1: the same work, energy and
-           balance as the uninterrupted run (1e-8)"""
+           balance as the uninterrupted run: work and energy to the 15 digits the resumed deck
+           prints, the residual (a difference of the tallies) to 1e-15 of the work (fix wave/ice's
+           sines go on from the atoms' own values; the atoms keep their order)"""
 import math
 import os
 import re
@@ -80,7 +82,12 @@ _, resumed = lmp.run("tests/decks/wave_resume.in", {"restart_file": os.path.join
 e, w, ref_step = a["E"], a["W"], a["step"]   # the uninterrupted run to tau = 1
 last = lmp.thermo(resumed)[-1]
 lmp.check(last["Step"] == ref_step, "the resumed run ends at the whole run's step %d" % ref_step)
-lmp.check(abs(last["wave[3]"] - w) < 1e-8 * abs(w) and abs(last["Emech"] - e) < 1e-8 * abs(e) and
-          abs(last["Eres"] - a["R"]) < 1e-8 * abs(w),
-          "restart: work %.12e J, energy %.12e J and residual %.3e J as the whole run's (rel. diff %.1e, %.1e)"
-          % (last["wave[3]"], last["Emech"], last["Eres"], abs(last["wave[3]"] / w - 1), abs(last["Emech"] / e - 1)))
+def r15(x):   # as the resumed deck's thermo prints it (%.15g)
+    return float("%.15g" % x)
+
+
+lmp.check(last["wave[3]"] == r15(w) and last["Emech"] == r15(e) and abs(last["Eres"] - a["R"]) <= 1e-15 * abs(w),
+          "restart: work %.15g J and energy %.15g J as the whole run's to the 15 digits printed, residual %.3e J "
+          "to the last bit of the work "
+          "(differences %.1e, %.1e, %.1e J)" % (last["wave[3]"], last["Emech"], last["Eres"], last["wave[3]"] - w,
+                                               last["Emech"] - e, last["Eres"] - a["R"]))

@@ -13,17 +13,11 @@ os.makedirs(OUT, exist_ok=True)
 spec = lmp.make_packing(os.path.join(OUT, "layer.data"), 2.0, 0.5, 5)
 
 
-def atoms(path):
-    """The atoms' lines of a write_dump file, as written (%.17g: every bit)."""
-    lines = open(path).read().splitlines()
-    return lines[lines.index(next(l for l in lines if l.startswith("ITEM: ATOMS"))) + 1:]
-
-
 def run(name, deck="tests/decks/noisy_layer.in", np=1, **v):
     final = os.path.join(OUT, name + ".txt")
     v.update({"final": final, "friction": 0.3, "thevery": 5000})
     _, text = lmp.run(deck, dict(v, specimen=spec), np=np)
-    return atoms(final), lmp.thermo(text)
+    return lmp.dump_atoms(final), lmp.thermo(text)
 
 
 for bonds in ("yes", "no"):
