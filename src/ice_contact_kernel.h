@@ -97,6 +97,54 @@ inline void touch(const Law &law, const Pair &p, double dt, bool update, double 
   tj[2] = -crj * tor3;
 }
 
+// touch() for a pair in the x-y plane (a layer kept there by fix ice/2d: del_z = 0, v_z = 0,
+// omega_x = omega_y = 0, so the spring's z component stays 0): the same arithmetic on the
+// components that are not zero, in the same order, so the force's x and y and the torques' z
+// are those of touch() to the last bit; f_z and the torques' x and y are 0 and not computed.
+inline void touch_plane(const Law &law, const Pair &p, double dt, bool update, double *shear, double fi[2],
+                        double &tiz, double &tjz)
+{
+  const double r = std::sqrt(p.rsq);
+  const double rinv = 1.0 / r;
+  const double enx = p.del[0] * rinv, eny = p.del[1] * rinv;
+  const double vr1 = p.vi[0] - p.vj[0], vr2 = p.vi[1] - p.vj[1];
+  const double vn = vr1 * enx + vr2 * eny;
+  const double vt1 = vr1 - vn * enx, vt2 = vr2 - vn * eny;
+  const double deltan = (p.radi + p.radj) - r;
+  const double cri = p.radi - 0.5 * deltan, crj = p.radj - 0.5 * deltan;
+  const double wr3 = (cri * p.wi[2] + crj * p.wj[2]) * rinv;
+  const double vtr1 = vt1 - (0.0 - p.del[1] * wr3);   // touch()'s (del_z wr2 - del_y wr3), del_z wr2 = +0
+  const double vtr2 = vt2 - p.del[0] * wr3;
+  const double Fn = law.kn * deltan;                                    // Eq. 1
+  if (update) {                                                         // Eq. 2
+    shear[0] += vtr1 * dt;
+    shear[1] += vtr2 * dt;
+    const double rsht = shear[0] * enx + shear[1] * eny;
+    shear[0] -= rsht * enx;
+    shear[1] -= rsht * eny;
+  }
+  const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1]);
+  double Ft1 = -(law.kt * shear[0]), Ft2 = -(law.kt * shear[1]);
+  const double Ft_shear = law.kt * shrmag;
+  const double Ft_friction = law.mu * std::fabs(Fn);
+  if (Ft_shear > Ft_friction) {                                         // Eq. 3
+    if (shrmag != 0.0) {
+      const double ratio = Ft_friction / Ft_shear;
+      Ft1 *= ratio;
+      Ft2 *= ratio;
+      if (update) {
+        shear[0] = -Ft1 / law.kt;
+        shear[1] = -Ft2 / law.kt;
+      }
+    } else
+      Ft1 = Ft2 = 0.0;
+  }
+  const double tor3 = enx * Ft2 - eny * Ft1;
+  fi[0] = Fn * enx + Ft1;
+  fi[1] = Fn * eny + Ft2;
+  tiz = -cri * tor3;
+  tjz = -crj * tor3;
+}
 }  // namespace IceContact
 }  // namespace LAMMPS_NS
 

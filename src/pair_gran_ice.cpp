@@ -1,6 +1,6 @@
 /* LIGGGHTS-ICE: pair_style gran/ice (see pair_gran_ice.h).
 
-   pair_style gran/ice
+   pair_style gran/ice [plane yes|no]
    pair_coeff * *
    The seed's Eqs. 1-3 (IceContact::touch) with K^n, K^s and mu from fix property/global kn, kt
    and coefficientFriction (peratomtypepair), as pair gran model hooke/stiffness tangential
@@ -9,11 +9,15 @@
    spring, under the names shearx, sheary, shearz that pair gran's history model uses), restart,
    and compute pair/gran/local. A pair that stops touching keeps its spring while it stays in the
    neighbor list, as pair gran's does (it is reset only within neigh_modify contactDistanceFactor
-   > 1, as there). */
+   > 1, as there). plane yes: a layer in the x-y plane (every atom in a fix ice/2d of group
+   all), stepped by IceContact::touch_plane: the same numbers without the terms that are 0. */
 
 #include "pair_gran_ice.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include "atom.h"
 #include "contact_interface.h"
 #include "contact_model_constants.h"
@@ -32,7 +36,7 @@ using namespace LIGGGHTS::ContactModels;
 // distinct from the hash codes of pair gran's model combinations (which fit in 30 bits)
 static const int64_t HASHCODE = (int64_t) 0x1CE << 32;
 
-PairGranIce::PairGranIce(LAMMPS *lmp) : PairGran(lmp) {}
+PairGranIce::PairGranIce(LAMMPS *lmp) : PairGran(lmp), plane_(false) {}
 
 void PairGranIce::register_history()
 {
@@ -42,11 +46,20 @@ void PairGranIce::register_history()
   add_history_value("shearz", "1");
 }
 
-void PairGranIce::settings(int narg, char **)
+void PairGranIce::settings(int narg, char **arg)
 {
-  if (narg != 0)
-    error->all(FLERR, "Illegal pair_style gran/ice command: it takes no arguments (the stiffnesses and "
-               "friction come from fix property/global kn, kt and coefficientFriction)");
+  if (narg != 0 && narg != 2)
+    error->all(FLERR, "Illegal pair_style gran/ice command: 'pair_style gran/ice [plane yes|no]' (the stiffnesses "
+               "and friction come from fix property/global kn, kt and coefficientFriction)");
+  if (narg == 2) {
+    if (strcmp(arg[0], "plane") != 0)
+      error->all(FLERR, ("Illegal pair_style gran/ice command: unknown keyword '" + std::string(arg[0]) +
+                         "' (allowed: plane)").c_str());
+    if (strcmp(arg[1], "yes") && strcmp(arg[1], "no"))
+      error->all(FLERR, ("Illegal pair_style gran/ice command: 'plane' must be yes or no, not '" +
+                         std::string(arg[1]) + "'").c_str());
+    plane_ = strcmp(arg[1], "yes") == 0;
+  }
   register_history();
 }
 
@@ -66,6 +79,29 @@ void PairGranIce::init_style()
   if (what) {
     const std::string msg = std::string("Pair style gran/ice does not ") + what + ": use pair_style gran";
     error->all(FLERR, msg.c_str());
+  }
+  bool kept = false;   // plane: every atom kept in the x-y plane
+  for (int k = 0; plane_ && k < modify->n_fixes_style_strict("ice/2d"); k++)
+    kept = kept || modify->find_fix_style_strict("ice/2d", k)->igroup == 0;
+  if (plane_ && update->whichflag && !kept)   // checked for runs (create_ice_bonds inits before the fixes)
+    error->all(FLERR, "Pair style gran/ice plane yes needs every atom in the x-y plane: 'fix ID all ice/2d' "
+               "(or pair_style gran/ice plane no)");
+}
+
+// plane: at a run's setup, every atom at one z (the layer's plane)
+void PairGranIce::check_plane()
+{
+  double mine[2] = {-1e300, -1e300}, all[2];   // -min z, max z
+  for (int i = 0; i < atom->nlocal; i++) {
+    mine[0] = std::max(mine[0], -atom->x[i][2]);
+    mine[1] = std::max(mine[1], atom->x[i][2]);
+  }
+  MPI_Allreduce(mine, all, 2, MPI_DOUBLE, MPI_MAX, world);
+  if (all[1] > -all[0]) {
+    char str[200];
+    snprintf(str, sizeof(str), "Pair style gran/ice plane yes: the atoms are not in one x-y plane (z from %g to %g); "
+             "use plane no for a 3D packing", -all[0], all[1]);
+    error->all(FLERR, str);
   }
 }
 
@@ -108,13 +144,21 @@ void PairGranIce::compute_force(int eflag, int vflag, int addflag)
 {
   if (eflag || vflag) ev_setup(eflag, vflag);
   else evflag = vflag_fdotr = 0;
-  if (evflag || (cpl() && addflag)) loop<true>(addflag);
-  else loop<false>(addflag);
+  if (plane_ && update->setupflag) check_plane();
+  const bool tally = evflag || (cpl() && addflag);
+  if (plane_) {
+    if (tally) loop<true, true>(addflag);
+    else loop<false, true>(addflag);
+  } else {
+    if (tally) loop<true, false>(addflag);
+    else loop<false, false>(addflag);
+  }
   if (cpl() && addflag) cpl_pair_finalize();
 }
 
-// The force loop; Tally: the virial and compute pair/gran/local, which the plain steps skip.
-template <bool Tally>
+// The force loop; Tally: the virial and compute pair/gran/local, which the plain steps skip;
+// Plane: touch_plane, the force's z and the torques' x and y left out (0).
+template <bool Tally, bool Plane>
 void PairGranIce::loop(int addflag)
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
@@ -160,18 +204,18 @@ void PairGranIce::loop(int addflag)
       p.wj = omega[j];
       const int t = it + type[j] - 1;
       const IceContact::Law law = {kn_[t], kt_[t], mu_[t]};
-      double fi[3], ti[3], tj[3];
-      IceContact::touch(law, p, dt, update_history, shear, fi, ti, tj);
+      double fi[3] = {0.0, 0.0, 0.0}, ti[3] = {0.0, 0.0, 0.0}, tj[3] = {0.0, 0.0, 0.0};
+      if (Plane)
+        IceContact::touch_plane(law, p, dt, update_history, shear, fi, ti[2], tj[2]);
+      else
+        IceContact::touch(law, p, dt, update_history, shear, fi, ti, tj);
       if (compute) {
-        for (int k = 0; k < 3; k++) {
-          f[i][k] += fi[k];
-          torque[i][k] += ti[k];
+        for (int k = 0; k < (Plane ? 2 : 3); k++) f[i][k] += fi[k];
+        for (int k = Plane ? 2 : 0; k < 3; k++) torque[i][k] += ti[k];
+        if (newton || j < nlocal) {
+          for (int k = 0; k < (Plane ? 2 : 3); k++) f[j][k] -= fi[k];
+          for (int k = Plane ? 2 : 0; k < 3; k++) torque[j][k] += tj[k];
         }
-        if (newton || j < nlocal)
-          for (int k = 0; k < 3; k++) {
-            f[j][k] -= fi[k];
-            torque[j][k] += tj[k];
-          }
       }
       if (Tally) {
         if (cpl() && addflag) {

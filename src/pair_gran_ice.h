@@ -34,8 +34,10 @@ class PairGranIce : public PairGran {
 
  private:
   std::vector<double> kn_, kt_, mu_;   // per type pair, index (itype - 1) ntypes + jtype - 1
+  bool plane_;                         // a layer in the x-y plane: IceContact::touch_plane
   void register_history();
-  template <bool Tally> void loop(int addflag);
+  void check_plane();
+  template <bool Tally, bool Plane> void loop(int addflag);
 };
 
 }
@@ -45,9 +47,14 @@ class PairGranIce : public PairGran {
 
 /* ERROR/WARNING messages:
 
-E: Illegal pair_style gran/ice command: it takes no arguments
+E: Illegal pair_style gran/ice command: ...
 
-The stiffnesses and friction come from fix property/global kn, kt and coefficientFriction.
+'pair_style gran/ice [plane yes|no]'; the stiffnesses and friction come from fix
+property/global kn, kt and coefficientFriction.
+
+E: Pair style gran/ice plane yes ...
+
+The plane form needs every atom kept in one x-y plane by 'fix ID all ice/2d'.
 
 E: Pair style gran/ice needs fix property/global ...
 

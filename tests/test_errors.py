@@ -114,7 +114,15 @@ CASES = [
      "'start' needs 5 values: travelling|standing A k omega T"),
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025", "Fix ice/water needs a periodic x boundary"),
     ("include input/common/contact.in", "include input/common/contact.in\npair_style gran/ice 2",
-     "Illegal pair_style gran/ice command: it takes no arguments"),
+     "'pair_style gran/ice [plane yes|no]'"),
+    ("include input/common/contact.in", "include input/common/contact.in\npair_style gran/ice flat yes",
+     "unknown keyword 'flat' (allowed: plane)"),
+    ("include input/common/contact.in", "include input/common/contact.in\npair_style gran/ice plane 1",
+     "'plane' must be yes or no, not '1'"),
+    ("include input/common/contact.in", "variable plane index yes\ninclude input/common/contact.in",
+     "Pair style gran/ice plane yes needs every atom in the x-y plane: 'fix ID all ice/2d'"),
+    ("include input/common/contact.in", "variable plane index yes\ninclude input/common/contact.in\nfix p all ice/2d\n"
+     "set atom 2 z 0.001", "Pair style gran/ice plane yes: the atoms are not in one x-y plane (z from 0 to 0.001)"),
     ("include input/common/contact.in", "pair_style gran/ice\npair_coeff * *",
      "Pair style gran/ice needs fix property/global kn peratomtypepair 1"),
     # an error on one rank (Error::one) reaches the piped output before the abort (patches/0003)
