@@ -59,9 +59,11 @@ class FixIceBondHistory : public Fix {
   void store_rows();                              // rows -> slots, if changed
   void remove_bonds(const std::vector<int> &n);   // these bond-list entries, everywhere
 
-  void setup_pre_exchange() { store_rows(); fit_slots(); }
+  // a run's setup: the rows are loaded anew after its neighbor build (the engine restarts
+  // neighbor->ncalls there, so the rows' build stamp alone cannot tell them stale)
+  void setup_pre_exchange() { store_rows(); loaded_ = false; fit_slots(); }
   void pre_exchange() { store_rows(); }
-  void min_setup_pre_exchange() { store_rows(); fit_slots(); }
+  void min_setup_pre_exchange() { setup_pre_exchange(); }
   void min_pre_exchange() { store_rows(); }
   void post_run();
 

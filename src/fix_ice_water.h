@@ -28,6 +28,7 @@ class FixIceWater : public Fix {
   void init();
   void setup(int);
   void post_force(int);
+  void post_run() { located_build = -1; }   // commands between runs may move atoms between ranks
   double compute_scalar();
   double compute_vector(int);
   void write_restart(FILE *);

@@ -63,6 +63,7 @@ FixWaveIce::FixWaveIce(LAMMPS *lmp, int narg, char **arg) :
   extscalar = extvector = 0;
   time_integrate = 0;   // sets v_y only; the integrator (fix nve/sphere) moves the atoms
   restart_peratom = 1;
+  create_attribute = 1;   // atoms created later get no phase (set_arrays)
   grow_arrays(atom->nmax);
   atom->add_callback(0);
   atom->add_callback(1);
