@@ -2,7 +2,8 @@
 """pair_style gran/ice (the package's loop for the seed's Eqs. 1-3) against the engine's pair
 gran model hooke/stiffness tangential history, the reference it must equal to the last bit
 (tests/decks/noisy_layer.in, random velocities, friction 0.3): positions, velocities and spins
-after 20,000 steps are the same bits
+after 20,000 steps are the same bits, with gran/ice's plane form (plane yes, the deck's) and its
+space form (plane no)
   - on a loose packing (no bonds: contacts close, slide (energy dissipated by slip), roll and
     open) and on a bonded one, on 1 rank and on 2;
   - with a restart in the middle (10,000 steps, write_restart, read_restart, 10,000 more: the
@@ -32,12 +33,13 @@ for bonds in ("no", "yes"):
     for np_ in (1, 2):
         tag = "%s_bonds_np%d" % (bonds, np_)
         ref, rows = run("gran_" + tag, np=np_, contact="gran", bonds=bonds, steps=20000)
-        new, _ = run("ice_" + tag, np=np_, contact="ice", bonds=bonds, steps=20000)
         slip = rows[-1]["contacts"] if bonds == "no" else None
-        lmp.check(same(ref, new),
-                  "%s bonds, %d rank(s): gran/ice = gran to the last bit after 20,000 steps%s"
-                  % (bonds, np_, "" if slip is None else " (%.3g J dissipated by slip, spin energy %.3g J)"
-                     % (slip, rows[-1]["rke"])))
+        for plane in ("yes", "no"):   # pair_style gran/ice's plane form (the deck's) and its space form
+            new, _ = run("ice_%s_plane_%s" % (tag, plane), np=np_, contact="ice", bonds=bonds, steps=20000, plane=plane)
+            lmp.check(same(ref, new),
+                      "%s bonds, %d rank(s), plane %s: gran/ice = gran to the last bit after 20,000 steps%s"
+                      % (bonds, np_, plane, "" if slip is None else " (%.3g J dissipated by slip, spin energy %.3g J)"
+                         % (slip, rows[-1]["rke"])))
         if bonds == "no":
             lmp.check(slip > 0 and rows[-1]["rke"] > 0, "the loose packing slides and rolls")
 
