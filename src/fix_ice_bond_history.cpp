@@ -11,6 +11,7 @@
 #include "comm.h"
 #include "error.h"
 #include "force.h"
+#include "ice_restart_section.h"   // the restart sections (global: length and checksum; per atom)
 #include "memory.h"
 #include "neighbor.h"
 
@@ -136,13 +137,7 @@ void FixIceBondHistory::fit_slots()
   int most = 1, all;
   for (int i = 0; i < atom->nlocal; i++) most = std::max(most, atom->num_bond[i]);
   MPI_Allreduce(&most, &all, 1, MPI_INT, MPI_MAX, world);
-  resize_slots(all);
-}
-
-// n slots per atom, each atom's bonds keeping their history (matched by partner ID)
-void FixIceBondHistory::resize_slots(int n)
-{
-  if (n != nslots) relayout(n, nvalues, NULL);
+  if (all != nslots) relayout(all, nvalues, NULL);
 }
 
 // values per slot: n, value q of each slot from its value from[q] (-1: 0), e.g. when the bond
@@ -299,20 +294,15 @@ int FixIceBondHistory::pack_restart(int i, double *buf)
 
 void FixIceBondHistory::unpack_restart(int nlocal, int nth)
 {
-  double **extra = atom->extra;
-  int m = 0;
-  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
-  if (static_cast<int>(extra[nlocal][m]) != perAtom + 1)
-    error->one(FLERR, "Fix ice/bond/history: per-atom restart data has another size than the "
-               "bond slots x history values of the file's global section (or the restart file was written by "
-               "an earlier version of the package, whose bond history had no partner IDs)");
-  memcpy(hist[nlocal], &extra[nlocal][m + 1], perAtom * sizeof(double));
+  const double *row = ice_restart_peratom(atom->extra, nlocal, nth, perAtom, error,
+      "Fix ice/bond/history: per-atom restart data has another size than the bond slots x history values "
+      "of the file's global section (or the restart file was written by an earlier version of the package, "
+      "whose bond history had no partner IDs)");
+  memcpy(hist[nlocal], row, perAtom * sizeof(double));
 }
 
 int FixIceBondHistory::size_restart(int) { return perAtom + 1; }
 int FixIceBondHistory::maxsize_restart() { return perAtom + 1; }
-
-#include "ice_restart_section.h"   // the global restart section's length and checksum
 
 // {slots, values, created, broken, tensile, shear, released} in a section with length and
 // checksum (ice_restart_section.h); the layouts before it (no checksum) are refused

@@ -1,18 +1,19 @@
 /* LIGGGHTS-ICE: per-bond history of bond_style ice, kept with the atom that stores the bond.
 
    Internal fix, created by bond_style ice (ID ICE_BOND_HISTORY). Each atom carries slots of
-   the bond style's values (BondIce::history_values()), slot m belonging to the atom's m-th bond, so the history migrates
-   with the atom between MPI ranks and is written to restart files; as many slots as the most
-   bonds an atom of the system holds (fit_slots: at the fix's creation, each run's setup,
-   create_ice_bonds and read_restart), not the data file's 'extra bond per atom'. Each
+   the bond style's values (BondIce::history_values()), slot m belonging to the atom's m-th
+   bond, so the history migrates with the atom between MPI ranks and is written to restart
+   files; as many slots as the most bonds an atom of the system holds (fit_slots: at the fix's
+   creation, each run's setup, create_ice_bonds and read_restart), not the data file's 'extra
+   bond per atom'. Each
    slot also keeps the ID of its bond's partner, and the atom its own ID: engine commands that
    remove or reorder an atom's bonds between runs (delete_bonds remove moves the last bond into
    the freed place) leave the slots behind, and the rows' next load (match_slots) gives each bond
    its own history again, a new bond an empty one, or stops if the atom IDs have changed.
    During a run the force loop works on a bond-ordered copy instead (rows()), where the atoms'
    slots lie hundreds of bytes apart: blocks of BLOCK bonds of the neighbor bond list, value q
-   of entry n at (n / BLOCK) BLOCK nvalues + q BLOCK + n % BLOCK, so that the loop reads and writes memory in
-   sequence and a block's values are the rows of a SIMD batch. The rows are loaded from the
+   of entry n at (n / BLOCK) BLOCK nvalues + q BLOCK + n % BLOCK, so that the loop reads and
+   writes memory in sequence and a block's values are the rows of a SIMD batch. The rows are loaded from the
    slots after each neighbor build and stored back before atoms move or are written
    (pre_exchange, the end of a run, restart files), as LAMMPS's fix bond/history does with its
    bond store.
@@ -100,7 +101,6 @@ class FixIceBondHistory : public Fix {
   double &partner_of_slot(int i, int m) { return hist[i][1 + m]; }
   void match_slots(int i);
   void match_into(int i, const double *old, int old_slots, int old_values, const int *from);
-  void resize_slots(int n);
   void relayout(int n_slots, int n_values, const int *from);
   void map_slots();
   void load_rows();

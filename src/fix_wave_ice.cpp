@@ -244,12 +244,9 @@ int FixWaveIce::pack_restart(int i, double *buf)
 
 void FixWaveIce::unpack_restart(int nlocal, int nth)
 {
-  double **extra = atom->extra;
-  int m = 0;
-  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[nlocal][m]);
-  if (static_cast<int>(extra[nlocal][m]) != NPHASE + 1)
-    error->one(FLERR, "Fix wave/ice: the per-atom restart data has another size than this version's phases");
-  for (int q = 0; q < NPHASE; q++) phase_[nlocal][q] = extra[nlocal][m + 1 + q];
+  const double *row = ice_restart_peratom(atom->extra, nlocal, nth, NPHASE, error,
+      "Fix wave/ice: the per-atom restart data has another size than this version's phases");
+  for (int q = 0; q < NPHASE; q++) phase_[nlocal][q] = row[q];
 }
 
 int FixWaveIce::size_restart(int) { return NPHASE + 1; }

@@ -31,6 +31,29 @@ struct Law {
   double kn, kt, mu;        // K^n, K^s [N/m], friction coefficient
 };
 
+// The spring's force F^s = -K^s shear (N components), scaled back with the spring onto the
+// Coulomb cone where K^s |shear| > mu |F^n| (Eq. 3); touch() and touch_plane() share it.
+template <int N>
+inline void tangential_force(const Law &law, double Fn, bool update, double *shear, double Ft[N])
+{
+  double s2 = shear[0] * shear[0];
+  for (int k = 1; k < N; k++) s2 += shear[k] * shear[k];
+  const double shrmag = std::sqrt(s2);
+  for (int k = 0; k < N; k++) Ft[k] = -(law.kt * shear[k]);
+  const double Ft_shear = law.kt * shrmag;
+  const double Ft_friction = law.mu * std::fabs(Fn);
+  if (Ft_shear > Ft_friction) {                                         // Eq. 3
+    if (shrmag != 0.0) {
+      const double ratio = Ft_friction / Ft_shear;
+      for (int k = 0; k < N; k++) Ft[k] *= ratio;
+      if (update)
+        for (int k = 0; k < N; k++) shear[k] = -Ft[k] / law.kt;
+    } else {
+      for (int k = 0; k < N; k++) Ft[k] = 0.0;
+    }
+  }
+}
+
 // One step of a touching pair: forces and torques, and the spring `shear` (3 values) advanced
 // by dt when update (the engine's computeflag and shearupdate).
 inline void touch(const Law &law, const Pair &p, double dt, bool update, double *shear, double fi[3], double ti[3],
@@ -64,31 +87,15 @@ inline void touch(const Law &law, const Pair &p, double dt, bool update, double 
     shear[1] -= rsht * eny;
     shear[2] -= rsht * enz;
   }
-  const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1] + shear[2] * shear[2]);
-  double Ft1 = -(law.kt * shear[0]), Ft2 = -(law.kt * shear[1]), Ft3 = -(law.kt * shear[2]);
-  const double Ft_shear = law.kt * shrmag;
-  const double Ft_friction = law.mu * std::fabs(Fn);
-  if (Ft_shear > Ft_friction) {                                         // Eq. 3
-    if (shrmag != 0.0) {
-      const double ratio = Ft_friction / Ft_shear;
-      Ft1 *= ratio;
-      Ft2 *= ratio;
-      Ft3 *= ratio;
-      if (update) {
-        shear[0] = -Ft1 / law.kt;
-        shear[1] = -Ft2 / law.kt;
-        shear[2] = -Ft3 / law.kt;
-      }
-    } else
-      Ft1 = Ft2 = Ft3 = 0.0;
-  }
+  double Ft[3];
+  tangential_force<3>(law, Fn, update, shear, Ft);
 
-  const double tor1 = eny * Ft3 - enz * Ft2;
-  const double tor2 = enz * Ft1 - enx * Ft3;
-  const double tor3 = enx * Ft2 - eny * Ft1;
-  fi[0] = Fn * enx + Ft1;
-  fi[1] = Fn * eny + Ft2;
-  fi[2] = Fn * enz + Ft3;
+  const double tor1 = eny * Ft[2] - enz * Ft[1];
+  const double tor2 = enz * Ft[0] - enx * Ft[2];
+  const double tor3 = enx * Ft[1] - eny * Ft[0];
+  fi[0] = Fn * enx + Ft[0];
+  fi[1] = Fn * eny + Ft[1];
+  fi[2] = Fn * enz + Ft[2];
   ti[0] = -cri * tor1;
   ti[1] = -cri * tor2;
   ti[2] = -cri * tor3;
@@ -123,25 +130,11 @@ inline void touch_plane(const Law &law, const Pair &p, double dt, bool update, d
     shear[0] -= rsht * enx;
     shear[1] -= rsht * eny;
   }
-  const double shrmag = std::sqrt(shear[0] * shear[0] + shear[1] * shear[1]);
-  double Ft1 = -(law.kt * shear[0]), Ft2 = -(law.kt * shear[1]);
-  const double Ft_shear = law.kt * shrmag;
-  const double Ft_friction = law.mu * std::fabs(Fn);
-  if (Ft_shear > Ft_friction) {                                         // Eq. 3
-    if (shrmag != 0.0) {
-      const double ratio = Ft_friction / Ft_shear;
-      Ft1 *= ratio;
-      Ft2 *= ratio;
-      if (update) {
-        shear[0] = -Ft1 / law.kt;
-        shear[1] = -Ft2 / law.kt;
-      }
-    } else
-      Ft1 = Ft2 = 0.0;
-  }
-  const double tor3 = enx * Ft2 - eny * Ft1;
-  fi[0] = Fn * enx + Ft1;
-  fi[1] = Fn * eny + Ft2;
+  double Ft[2];
+  tangential_force<2>(law, Fn, update, shear, Ft);
+  const double tor3 = enx * Ft[1] - eny * Ft[0];
+  fi[0] = Fn * enx + Ft[0];
+  fi[1] = Fn * eny + Ft[1];
   tiz = -cri * tor3;
   tjz = -crj * tor3;
 }

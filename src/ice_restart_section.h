@@ -5,7 +5,8 @@
    the checksum being the 64-bit FNV-1a hash of the magic, n, the 0 and the values. Reading
    checks the magic, n against the values the fix expects and the checksum, and stops naming
    the fix when one does not match (data of the layouts before this one have no magic: they are
-   refused). Used by fix ice/bond/history and fix wave/ice. */
+   refused). Used by fix ice/bond/history and fix wave/ice, as is the per-atom reader
+   ice_restart_peratom. */
 
 #ifndef LMP_ICE_RESTART_SECTION_H
 #define LMP_ICE_RESTART_SECTION_H
@@ -87,6 +88,18 @@ inline const double *ice_restart_read(const char *buf, int n, const char *what, 
   if (h != stored)
     error->all(FLERR, (who + "its restart data are corrupt (their checksum does not match)").c_str());
   return reinterpret_cast<const double *>(buf + HEADER_BYTES);
+}
+
+// Fix::unpack_restart: the n per-atom values of atom i that the fix nth in the engine's list
+// wrote (Fix::pack_restart's count n + 1 first), or a stop with what_else when the count is
+// another
+inline const double *ice_restart_peratom(double **extra, int i, int nth, int n, Error *error,
+                                         const char *what_else)
+{
+  int m = 0;
+  for (int k = 0; k < nth; k++) m += static_cast<int>(extra[i][m]);
+  if (static_cast<int>(extra[i][m]) != n + 1) error->one(FLERR, what_else);
+  return &extra[i][m + 1];
 }
 
 }  // namespace LAMMPS_NS
