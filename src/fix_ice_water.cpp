@@ -70,7 +70,7 @@ int smooth_size(int n)
 
 FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), gravity(9.81), thickness(0.0), tolerance(1e-12), ncolumns_asked(0), start_T(0.0),
-  origin(update->ntimestep), id_ref(NULL), own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), located_build(-1), iterations(0), energy_step(-1)
+  origin(update->ntimestep), id_ref(NULL), own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), nlocated(0), located_build(-1), iterations(0), energy_step(-1)
 {
   if (narg < 5)
     error->all(FLERR, "Illegal fix ice/water command: expected 'fix ID group ice/water H rho_w [gravity g] "
@@ -202,7 +202,7 @@ int FixIceWater::column_of(double xref) const
 // the columns over the box's periodic length, their masses from the reference x
 void FixIceWater::build_columns()
 {
-  double *rmass = atom->rmass, *radius = atom->radius;
+  double *radius = atom->radius;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal;
   double local[2] = {0.0, 0.0}, total[2];
@@ -231,8 +231,8 @@ void FixIceWater::build_columns()
   mass.assign(n, 0.0);
   located_build = -1;   // the columns may have changed
   locate_atoms();
-  for (int i = 0; i < nlocal; i++)
-    if (where[i] >= 0) mine[where[i]] += rmass[i];
+  for (int c = 0; c < n; c++)
+    for (int j = start[c]; j < start[c + 1]; j++) mine[c] += atom_mass[j];
   MPI_Allreduce(mine.data(), mass.data(), n, MPI_DOUBLE, MPI_SUM, world);
   for (int c = 0; c < n; c++)
     if (mass[c] == 0.0) {
@@ -245,7 +245,7 @@ void FixIceWater::build_columns()
   partial.assign(2 * n, 0.0);
   sums.assign(2 * n, 0.0);
   rhs.assign(n, 0.0);
-  share.assign(n, 0.0);
+  column_force.assign(n, 0.0);
   mode_cos.resize(modes.size() * n);
   mode_sin.resize(modes.size() * n);
   for (size_t j = 0; j < modes.size(); j++)
@@ -263,47 +263,90 @@ void FixIceWater::setup(int vflag)
   post_force(vflag);
 }
 
-// where[i]: the column of local atom i (-1: not in the group), from its reference x. Atoms change
-// rank or order only at neighbor builds (exchange, sort), so it is found again only after one.
+// The group's local atoms by column: those of column c are order[start[c]] .. order[start[c+1]-1],
+// in increasing index (so each column's sums add in the atoms' order). Atoms change rank or order
+// only at neighbor builds (exchange, sort), so this is found again only after one.
 void FixIceWater::locate_atoms()
 {
-  const int nlocal = atom->nlocal;
-  if (located_build == neighbor->ncalls && (int) where.size() == nlocal) return;
+  const int nlocal = atom->nlocal, n = columns->size();
+  if (located_build == neighbor->ncalls && nlocated == nlocal) return;
   double **xref = ref->array_atom;
   int *mask = atom->mask;
-  where.resize(nlocal);
-  for (int i = 0; i < nlocal; i++) where[i] = (mask[i] & groupbit) ? column_of(xref[i][0]) : -1;
+  std::vector<int> column(nlocal);   // -1: not in the group
+  start.assign(n + 1, 0);
+  for (int i = 0; i < nlocal; i++) {
+    column[i] = (mask[i] & groupbit) ? column_of(xref[i][0]) : -1;
+    if (column[i] >= 0) start[column[i] + 1]++;
+  }
+  for (int c = 0; c < n; c++) start[c + 1] += start[c];
+  std::vector<int> next(start.begin(), start.end() - 1);
+  order.resize(start[n]);
+  for (int i = 0; i < nlocal; i++)
+    if (column[i] >= 0) order[next[column[i]]++] = i;
+  atom_mass.resize(start[n]);
+  atom_yref.resize(start[n]);
+  for (int j = 0; j < start[n]; j++) {
+    atom_mass[j] = atom->rmass[order[j]];
+    atom_yref[j] = xref[order[j]][1];
+  }
+  // the columns whose atoms lie on more than one rank (their total force is summed in post_force)
+  shared.clear();
+  if (comm->nprocs > 1) {
+    std::vector<int> here(n), ranks(n);
+    for (int c = 0; c < n; c++) here[c] = start[c + 1] > start[c];
+    MPI_Allreduce(here.data(), ranks.data(), n, MPI_INT, MPI_SUM, world);
+    for (int c = 0; c < n; c++)
+      if (ranks[c] > 1) shared.push_back(c);
+  }
+  nlocated = nlocal;
   located_build = neighbor->ncalls;
 }
 
-// per column c: out[c] = the sum of first(i) and out[n + c] that of second(i) over the group's
-// atoms in c, over all ranks
+// per column c: out[c] = the sum of first(j) and out[n + c] that of second(j) over the group's
+// atoms in c (j: the atom's place in order), over all ranks
 template <class First, class Second>
 void FixIceWater::column_totals(First first, Second second, std::vector<double> &out)
 {
   locate_atoms();
-  const int nlocal = atom->nlocal, n = columns->size();
-  std::fill(partial.begin(), partial.end(), 0.0);
-  for (int i = 0; i < nlocal; i++) {
-    const int c = where[i];
-    if (c < 0) continue;
-    partial[c] += first(i);
-    partial[n + c] += second(i);
+  const int n = columns->size();
+  for (int c = 0; c < n; c++) {
+    double one = 0.0, two = 0.0;
+    for (int j = start[c]; j < start[c + 1]; j++) {
+      one += first(j);
+      two += second(j);
+    }
+    partial[c] = one;
+    partial[n + c] = two;
   }
   MPI_Allreduce(partial.data(), out.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
 }
 
+// The columns' sums go to every rank as one message of N + (shared columns) values: per column
+// this rank's part of F - G W (linear in the atoms' sums), then the shared columns' parts of F
+// (where a column is this rank's alone, its F is this rank's sum).
 void FixIceWater::post_force(int)
 {
-  double **x = atom->x, **f = atom->f, *rmass = atom->rmass, **xref = ref->array_atom;
-  const int nlocal = atom->nlocal, n = columns->size();
-  column_totals([&](int i) { return f[i][1]; }, [&](int i) { return rmass[i] * (x[i][1] - xref[i][1]); }, sums);
+  locate_atoms();
+  double **x = atom->x, **f = atom->f;
+  const int n = columns->size(), ns = shared.size();
   const double G = columns->stiffness();
-  for (int c = 0; c < n; c++) rhs[c] = sums[c] - G * sums[n + c] / mass[c];   // F - G W
+  for (int c = 0; c < n; c++) {   // the sums in registers: no chain of stores and loads per column
+    double force = 0.0, moment = 0.0;
+    for (int j = start[c]; j < start[c + 1]; j++) {
+      force += f[order[j]][1];
+      moment += displacement(x, j);
+    }
+    column_force[c] = force;
+    partial[c] = force - G * moment / mass[c];   // F - G W
+  }
+  for (int s = 0; s < ns; s++) partial[n + s] = column_force[shared[s]];
+  MPI_Allreduce(partial.data(), sums.data(), n + ns, MPI_DOUBLE, MPI_SUM, world);
+  for (int s = 0; s < ns; s++) column_force[shared[s]] = sums[n + s];
   if (driving()) {   // the start: the columns' accelerations are prescribed
     driven_accel(accel);
     iterations = 0;
   } else {
+    std::copy(sums.begin(), sums.begin() + n, rhs.begin());
     iterations = columns->solve(rhs, accel, tolerance, MAX_ITER);
   }
   if (iterations < 0) {
@@ -313,9 +356,10 @@ void FixIceWater::post_force(int)
     error->all(FLERR, msg);
   }
   // each atom's share of its column's water force P_c = M_c a_c - F_c
-  for (int c = 0; c < n; c++) share[c] = accel[c] - sums[c] / mass[c];
-  for (int i = 0; i < nlocal; i++)
-    if (where[i] >= 0) f[i][1] += rmass[i] * share[where[i]];
+  for (int c = 0; c < n; c++) {
+    const double share = accel[c] - column_force[c] / mass[c];
+    for (int j = start[c]; j < start[c + 1]; j++) f[order[j]][1] += atom_mass[j] * share;
+  }
 }
 
 bool FixIceWater::driving() const
@@ -391,12 +435,11 @@ void FixIceWater::energies()
 {
   if (energy_step == update->ntimestep) return;
   energy_step = update->ntimestep;
-  double **x = atom->x, **v = atom->v, *rmass = atom->rmass, **xref = ref->array_atom;
+  double **x = atom->x, **v = atom->v, **xref = ref->array_atom;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal, n = columns->size();
   std::vector<double> all(2 * n);
-  column_totals([&](int i) { return rmass[i] * (x[i][1] - xref[i][1]); }, [&](int i) { return rmass[i] * v[i][1]; },
-                all);
+  column_totals([&](int j) { return displacement(x, j); }, [&](int j) { return atom_mass[j] * v[order[j]][1]; }, all);
   double drift = 0.0, drift_all;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;

@@ -50,16 +50,21 @@ class FixIceWater : public Fix {
   std::vector<double> mass;      // per column
   std::vector<double> accel;     // the columns' accelerations of the last solve (the next start)
   std::vector<double> partial;   // per column, this rank's share of two sums (column_totals)
-  std::vector<double> sums;      // per column: force, m (y - y_ref), over all ranks (post_force)
-  std::vector<double> rhs, share;   // per column: F - G W; a_c - F_c / M_c (post_force)
-  std::vector<int> where;        // per local atom: its column, -1 outside the group (locate_atoms)
-  bigint located_build;          // neighbor->ncalls when where was found
+  std::vector<double> sums;      // the sums over all ranks (post_force: F - G W, the shared F)
+  std::vector<double> rhs;       // per column: F - G W (post_force)
+  std::vector<double> column_force;   // per column: F (this rank's part, then the whole)
+  std::vector<int> order, start; // the group's local atoms by column (locate_atoms)
+  std::vector<double> atom_mass, atom_yref;   // theirs, in that order
+  std::vector<int> shared;       // the columns with atoms on more than one rank
+  int nlocated;                  // atom->nlocal then
+  bigint located_build;          // neighbor->ncalls then
   int iterations;                // of the last solve
   bigint energy_step;            // step of the cached energies
   double energy[3];              // potential, kinetic, drift / width
 
   int column_of(double xref) const;
   void locate_atoms();
+  double displacement(double **x, int j) const { return atom_mass[j] * (x[order[j]][1] - atom_yref[j]); }   // m (y - y_ref)
   template <class First, class Second>
   void column_totals(First first, Second second, std::vector<double> &out);
   bool driving() const;

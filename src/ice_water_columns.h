@@ -17,7 +17,7 @@
    are solved implicitly with their masses M_c and forces F_c:
        (diag(M) + K) a = F - G W
    by conjugate gradients preconditioned with (M_mean + K)^-1 (diagonal in Fourier space, exact
-   for equal masses), started from the last solution. */
+   for equal masses), started from the last solution, two transforms an iteration. */
 
 #ifndef LMP_ICE_WATER_COLUMNS_H
 #define LMP_ICE_WATER_COLUMNS_H
@@ -40,13 +40,19 @@ class Columns {
   // n columns over the periodic length L, each with bottom area S [m^2]
   Columns(int n, double length, double area, const Water &water) :
     n_(checked(n, length, area, water)), modes_(n / 2 + 1), stiffness_(water.density * water.gravity * area), symbol_(modes_, 0.0),
-    precond_(modes_, 0.0), mass_(n, 0.0), r_(n), z_(n), p_(n), q_(n), real_(fftw_alloc_real(n)), spectrum_(fftw_alloc_complex(modes_))
+    mass_(n, 0.0), symbol2_(2 * modes_), precond2_(2 * modes_), weight2_(2 * modes_), p_(n), q_(n),
+    r_hat_(2 * modes_), p_hat_(2 * modes_),
+    real_(fftw_alloc_real(n)), spectrum_(fftw_alloc_complex(modes_))
   {
     forward_ = fftw_plan_dft_r2c_1d(n, real_, spectrum_, FFTW_ESTIMATE);
     backward_ = fftw_plan_dft_c2r_1d(n, spectrum_, real_, FFTW_ESTIMATE);
     for (int m = 1; m < modes_; m++) {
       const double k = 2.0 * M_PI * m / length;
       symbol_[m] = water.density * area / (k * std::tanh(k * water.depth));   // K's eigenvalue
+    }
+    for (int j = 0; j < 2 * modes_; j++) {
+      symbol2_[j] = symbol_[j / 2];
+      weight2_[j] = ((j / 2 == 0 || j / 2 * 2 == n) ? 1.0 : 2.0) / n;
     }
   }
   ~Columns()
@@ -73,36 +79,52 @@ class Columns {
     }
     mass_ = mass;
     mean /= n_;
-    for (int m = 0; m < modes_; m++) precond_[m] = 1.0 / (mean + symbol_[m]);
+    for (int j = 0; j < 2 * modes_; j++) precond2_[j] = 1.0 / (mean + symbol_[j / 2]);
   }
 
   // out = K v (the added mass's force per unit acceleration)
   void apply_added_mass(const double *v, double *out) { filter(v, out, symbol_); }
 
   // a: solves (diag(M) + K) a = rhs to |residual| <= tol |rhs|, starting from a's values;
-  // returns the iterations taken, or -1 if max_iter did not reach tol
+  // returns the iterations taken, or -1 if max_iter did not reach tol.
+  // Preconditioned conjugate gradients with the residual r and the direction p kept as spectra
+  // (their dot products by Parseval), so that an iteration transforms twice: M p forward, the
+  // new direction back (the textbook form, in real space, transforms four times). A spectrum is
+  // 2 (n/2 + 1) values, FFTW's (re, im) per mode; the FFT's buffers hold what is being
+  // transformed: real_ = M p, spectrum_ = its transform, then the new direction's spectrum.
   int solve(const std::vector<double> &rhs, std::vector<double> &a, double tol, int max_iter)
   {
-    std::vector<double> &r = r_, &z = z_, &p = p_, &q = q_;
+    const int ns = 2 * modes_;
+    double *r = r_hat_.data(), *p = p_hat_.data(), *s = &spectrum_[0][0];
+    const double *K = symbol2_.data(), *P = precond2_.data(), *w = weight2_.data();
     const double bound = tol * norm(rhs);
-    apply(a, q);
-    for (int c = 0; c < n_; c++) r[c] = rhs[c] - q[c];
-    if (norm(r) <= bound) return 0;
-    filter(r.data(), z.data(), precond_);
-    p = z;
-    double rz = dot(r, z);
+    apply(a, q_);
+    for (int c = 0; c < n_; c++) real_[c] = rhs[c] - q_[c];
+    if (std::sqrt(sum(n_, [&](int c) { return real_[c] * real_[c]; })) <= bound) return 0;
+    fftw_execute(forward_);
+    for (int j = 0; j < ns; j++) p[j] = P[j] * (r[j] = s[j]);   // p = z = P r
+    double rz = sum(ns, [&](int j) { return w[j] * r[j] * p[j]; });   // r.z
+    double pk = sum(ns, [&](int j) { return K[j] * w[j] * p[j] * p[j]; });   // p.K p
+    to_real(nullptr, 0.0);
     for (int it = 1; it <= max_iter; it++) {
-      apply(p, q);
-      const double alpha = rz / dot(p, q);
-      for (int c = 0; c < n_; c++) {
-        a[c] += alpha * p[c];
-        r[c] -= alpha * q[c];
+      const double alpha = rz / (pk + sum(n_, [&](int c) { return p_[c] * real_[c]; }));   // / p.(M + K) p
+      fftw_execute(forward_);   // spectrum_ = the transform of M p
+      const double rr = sum(ns, [&](int j) {
+        r[j] -= alpha * (s[j] + K[j] * p[j]);
+        return w[j] * r[j] * r[j];
+      });
+      if (std::sqrt(rr) <= bound) {
+        for (int c = 0; c < n_; c++) a[c] += alpha * p_[c];
+        return it;
       }
-      if (norm(r) <= bound) return it;
-      filter(r.data(), z.data(), precond_);
-      const double next = dot(r, z), beta = next / rz;
+      const double next = sum(ns, [&](int j) { return P[j] * w[j] * r[j] * r[j]; });   // r.z
+      const double beta = next / rz;
       rz = next;
-      for (int c = 0; c < n_; c++) p[c] = z[c] + beta * p[c];
+      pk = sum(ns, [&](int j) {
+        p[j] = P[j] * r[j] + beta * p[j];
+        return K[j] * w[j] * p[j] * p[j];
+      });
+      to_real(a.data(), alpha);
     }
     return -1;
   }
@@ -119,8 +141,13 @@ class Columns {
  private:
   int n_, modes_;
   double stiffness_;
-  std::vector<double> symbol_, precond_, mass_;
-  std::vector<double> r_, z_, p_, q_;   // the solver's work vectors
+  std::vector<double> symbol_, mass_;   // K's symbol per mode 0..n/2; the columns' masses
+  // per value of a spectrum (re and im of each mode): K's symbol, the preconditioner's, and the
+  // weight of the value in a dot product (Parseval: 2/n, as a mode's conjugate twin counts too,
+  // but 1/n for mode 0 and, n even, mode n/2)
+  std::vector<double> symbol2_, precond2_, weight2_;
+  std::vector<double> p_, q_;                    // the solver's work vectors in real space
+  std::vector<double> r_hat_, p_hat_;           // and as spectra
   double *real_;
   fftw_complex *spectrum_;
   fftw_plan forward_, backward_;
@@ -145,6 +172,35 @@ class Columns {
     }
     fftw_execute(backward_);
     for (int c = 0; c < n_; c++) out[c] = real_[c];
+  }
+  // p_ = the transform of p_hat_ back (FFTW's c2r overwrites its input: a copy goes in), after
+  // a += alpha p_ (the old p; no a: no update); real_ = M p, the next forward transform's input
+  void to_real(double *a, double alpha)
+  {
+    double *s = &spectrum_[0][0];
+    for (int j = 0; j < 2 * modes_; j++) s[j] = p_hat_[j];
+    fftw_execute(backward_);
+    const double inverse = 1.0 / n_;   // FFTW's transforms are unnormalised
+    for (int c = 0; c < n_; c++) {
+      if (a) a[c] += alpha * p_[c];
+      p_[c] = real_[c] * inverse;
+      real_[c] = mass_[c] * p_[c];
+    }
+  }
+  // sum of term(0) .. term(count - 1) in four running sums: the additions' latency overlaps
+  template <class Term>
+  static double sum(int count, Term term)
+  {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    int j = 0;
+    for (; j + 4 <= count; j += 4) {
+      s0 += term(j);
+      s1 += term(j + 1);
+      s2 += term(j + 2);
+      s3 += term(j + 3);
+    }
+    for (; j < count; j++) s0 += term(j);
+    return (s0 + s1) + (s2 + s3);
   }
   void apply(const std::vector<double> &v, std::vector<double> &out)   // (diag(M) + K) v
   {

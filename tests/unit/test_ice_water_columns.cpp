@@ -63,23 +63,24 @@ TEST(WaterColumns, AddedMassMatchesItsDenseMatrix)
 
 TEST(WaterColumns, SolveMatchesDenseCholesky)
 {
-  const int N = 64;
-  Columns cols(N, LENGTH, AREA, SEA);
-  const std::vector<double> mass = random_vector(N, 20.0, 40.0, 7);   // masses that differ by up to 2x
-  cols.set_masses(mass);
-  const std::vector<double> rhs = random_vector(N, -1e3, 1e3, 8);
-  std::vector<double> a(N, 0.0);
-  const int it = cols.solve(rhs, a, 1e-13, 200);
-  ASSERT_GT(it, 0);
-  Eigen::MatrixXd A = dense_added_mass(N);
-  for (int c = 0; c < N; c++) A(c, c) += mass[c];
-  const Eigen::VectorXd ref = A.llt().solve(Eigen::Map<const Eigen::VectorXd>(rhs.data(), N));
-  for (int c = 0; c < N; c++) EXPECT_NEAR(a[c], ref(c), 1e-11 * ref.cwiseAbs().maxCoeff());
-  // started from the answer, no iteration is needed; equal masses: the preconditioner is exact
-  EXPECT_EQ(cols.solve(rhs, a, 1e-10, 200), 0);
-  cols.set_masses(std::vector<double>(N, 30.0));
-  std::vector<double> b(N, 0.0);
-  EXPECT_LE(cols.solve(rhs, b, 1e-13, 200), 1);
+  for (int N : {64, 45}) {   // even and odd counts (the spectrum has a Nyquist mode or not)
+    Columns cols(N, LENGTH, AREA, SEA);
+    const std::vector<double> mass = random_vector(N, 20.0, 40.0, 7);   // masses that differ by up to 2x
+    cols.set_masses(mass);
+    const std::vector<double> rhs = random_vector(N, -1e3, 1e3, 8);
+    std::vector<double> a(N, 0.0);
+    const int it = cols.solve(rhs, a, 1e-13, 200);
+    ASSERT_GT(it, 0) << N;
+    Eigen::MatrixXd A = dense_added_mass(N);
+    for (int c = 0; c < N; c++) A(c, c) += mass[c];
+    const Eigen::VectorXd ref = A.llt().solve(Eigen::Map<const Eigen::VectorXd>(rhs.data(), N));
+    for (int c = 0; c < N; c++) EXPECT_NEAR(a[c], ref(c), 1e-11 * ref.cwiseAbs().maxCoeff()) << N;
+    // started from the answer, no iteration is needed; equal masses: the preconditioner is exact
+    EXPECT_EQ(cols.solve(rhs, a, 1e-10, 200), 0) << N;
+    cols.set_masses(std::vector<double>(N, 30.0));
+    std::vector<double> b(N, 0.0);
+    EXPECT_LE(cols.solve(rhs, b, 1e-13, 200), 1) << N;
+  }
 }
 
 TEST(WaterColumns, EnergiesOfOneMode)
