@@ -1,16 +1,17 @@
 /* LIGGGHTS-ICE: fix ice/servo (see fix_ice_servo.h).
 
-   fix ID group ice/servo x sigma_target tau K [thickness D]
+   fix ID group ice/servo x|z sigma_target tau K [thickness D]
 
-   Each step, sigma_xx = -W_xx / (lx ly D) (tension positive): W_xx the virial of every pair and
-   bond force (compute pressure ... virial times the box volume), lx ly the box (y shrink-wrapped
-   to the specimen), D the layer thickness (default the box's z length). The box width then
-   changes at the rate
-       d(lx)/dt / lx = -(sigma_xx - sigma_target) / (K tau),
+   Each step, for the servo's dimension d (x, or z of a 3D slab), sigma_dd = -W_dd / V (tension
+   positive): W_dd the virial of every pair and bond force (compute pressure ... virial times the
+   box volume), V = lx ly D, ly shrink-wrapped to the specimen, D the layer thickness for x (default
+   the box's z length; for z the box's). The box's length in d then changes at the rate
+       d(l_d)/dt / l_d = -(sigma_dd - sigma_target) / (K tau),
    i.e. a lateral stress relaxes to its target in about tau when the specimen's lateral
    stiffness is K; the atoms of the group are dilated with the box about its centre (affinely, as
-   fix deform remap x does). The fix's global vector: [1] sigma_xx [Pa], [2] lx [m],
-   [3] lx / lx0 - 1 (the lateral strain since the fix was defined). */
+   fix deform remap does). The fix's global vector: [1] sigma_dd [Pa], [2] l_d [m],
+   [3] l_d / l_d0 - 1 (the lateral strain since the fix was defined). Two servos, x and z, hold
+   a 3D slab at zero lateral stress in both directions. */
 
 #include "fix_ice_servo.h"
 
@@ -36,11 +37,13 @@ FixIceServo::FixIceServo(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), thickness(0.0), sigma(0.0), id_temp(NULL), id_press(NULL), pressure(NULL)
 {
   if (narg < 7)
-    error->all(FLERR, "Illegal fix ice/servo command: expected 'fix ID group ice/servo x sigma_target tau K "
+    error->all(FLERR, "Illegal fix ice/servo command: expected 'fix ID group ice/servo x|z sigma_target tau K "
                "[thickness D]'");
-  if (strcmp(arg[3], "x") != 0)
+  if (strcmp(arg[3], "x") != 0 && strcmp(arg[3], "z") != 0)
     error->all(FLERR, ("Illegal fix ice/servo command: the servo acts on 'x' (the periodic width of the "
-                       "calibration specimen), got '" + std::string(arg[3]) + "'").c_str());
+                       "calibration specimen) or 'z' (a 3D slab's periodic depth), got '" + std::string(arg[3]) +
+                       "'").c_str());
+  dim = arg[3][0] == 'x' ? 0 : 2;
   target = ice_number(error, CMD, "sigma_target", arg[4]);
   tau = ice_number(error, CMD, "tau", arg[5]);
   modulus = ice_number(error, CMD, "K", arg[6]);
@@ -50,14 +53,19 @@ FixIceServo::FixIceServo(LAMMPS *lmp, int narg, char **arg) :
     ice_need_value(error, CMD, iarg, narg, arg);
     thickness = ice_number(error, CMD, "thickness", arg[iarg + 1]);
     if (thickness <= 0.0) error->all(FLERR, "Illegal fix ice/servo command: 'thickness' must be > 0");
+    if (dim == 2)
+      error->all(FLERR, "Illegal fix ice/servo command: 'thickness' is for the x servo of a layer; a z servo "
+                 "acts on a 3D slab whose depth is the box's");
   }
-  if (!domain->xperiodic) error->all(FLERR, "Fix ice/servo needs a periodic x boundary (boundary p ...)");
+  if (dim == 0 && !domain->xperiodic) error->all(FLERR, "Fix ice/servo needs a periodic x boundary (boundary p ...)");
+  if (dim == 2 && (!domain->zperiodic || domain->dimension != 3))
+    error->all(FLERR, "Fix ice/servo z needs a 3D slab with a periodic z boundary (boundary p m p)");
   box_change_size = 1;
   vector_flag = 1;
   size_vector = 3;
   global_freq = 1;
   extvector = 0;
-  width0 = domain->xprd;
+  width0 = domain->prd[dim];
 
   // the virial: compute pressure (pair, bond and fix virial; the temperature it needs is unused)
   const std::string t = std::string(id) + "_temp", p = std::string(id) + "_press";
@@ -94,36 +102,36 @@ void FixIceServo::init()
 
 void FixIceServo::setup(int)
 {
-  sigma = sigma_xx();
+  sigma = normal_stress();
   pressure->addstep(update->ntimestep + 1);
 }
 
 void FixIceServo::end_of_step()
 {
-  sigma = sigma_xx();
+  sigma = normal_stress();
   dilate(1.0 - update->dt * (sigma - target) / (modulus * tau));
   pressure->addstep(update->ntimestep + 1);
 }
 
-// sigma_xx of the specimen, tension positive: -W_xx / (lx ly D)
-double FixIceServo::sigma_xx()
+// sigma_dd of the specimen, tension positive: -W_dd / (lx ly D)
+double FixIceServo::normal_stress()
 {
   if (pressure->invoked_vector != update->ntimestep) pressure->compute_vector();
   const double D = thickness > 0.0 ? thickness : domain->zprd;
-  return -pressure->vector[0] * domain->zprd / D;   // P_xx = W_xx / (lx ly lz)
+  return -pressure->vector[dim] * domain->zprd / D;   // P_dd = W_dd / (lx ly lz)
 }
 
-// the box width times factor, the group's x dilated about the box centre
+// the box's length in d times factor, the group's coordinate d dilated about the box centre
 void FixIceServo::dilate(double factor)
 {
   double **x = atom->x;
   const int *mask = atom->mask, nlocal = atom->nlocal;
-  const double centre = 0.5 * (domain->boxlo[0] + domain->boxhi[0]);
+  const double centre = 0.5 * (domain->boxlo[dim] + domain->boxhi[dim]);
   for (int i = 0; i < nlocal; i++)
-    if (mask[i] & groupbit) x[i][0] = centre + factor * (x[i][0] - centre);
-  const double half = 0.5 * factor * domain->xprd;
-  domain->boxlo[0] = centre - half;
-  domain->boxhi[0] = centre + half;
+    if (mask[i] & groupbit) x[i][dim] = centre + factor * (x[i][dim] - centre);
+  const double half = 0.5 * factor * domain->prd[dim];
+  domain->boxlo[dim] = centre - half;
+  domain->boxhi[dim] = centre + half;
   domain->set_global_box();
   domain->set_local_box();
 }
@@ -131,6 +139,6 @@ void FixIceServo::dilate(double factor)
 double FixIceServo::compute_vector(int n)
 {
   if (n == 0) return sigma;
-  if (n == 1) return domain->xprd;
-  return domain->xprd / width0 - 1.0;
+  if (n == 1) return domain->prd[dim];
+  return domain->prd[dim] / width0 - 1.0;
 }

@@ -1,6 +1,7 @@
 /* LIGGGHTS-ICE: fix ice/servo, a lateral stress servo for the calibration tests: the periodic
-   box width in x follows sigma_xx to a target (0: the seed's free lateral boundary) by an affine
-   dilation of the box and the atoms' x. Doc: docs/styles/fix_ice_servo.md */
+   box width in x (or a 3D slab's depth in z) follows sigma_xx (sigma_zz) to a target (0: the
+   seed's free lateral boundary) by an affine dilation of the box and the atoms' x (z).
+   Doc: docs/styles/fix_ice_servo.md */
 
 #ifdef FIX_CLASS
 
@@ -26,13 +27,14 @@ class FixIceServo : public Fix {
   double compute_vector(int);
 
  private:
-  double target, tau, modulus, thickness;   // sigma_xx target [Pa], relaxation time [s], K [Pa], D [m]
-  double width0;                             // lx when the fix was defined
-  double sigma;                              // sigma_xx at the last step [Pa], tension positive
+  int dim;                                   // 0: x, 2: z
+  double target, tau, modulus, thickness;   // sigma_dd target [Pa], relaxation time [s], K [Pa], D [m]
+  double width0;                             // the box's length in d when the fix was defined
+  double sigma;                              // sigma_dd at the last step [Pa], tension positive
   char *id_temp, *id_press;
   class Compute *pressure;
 
-  double sigma_xx();
+  double normal_stress();
   void dilate(double factor);
 };
 
@@ -45,11 +47,15 @@ class FixIceServo : public Fix {
 
 E: Illegal fix ice/servo command: ...
 
-The syntax is 'fix ID group ice/servo x sigma_target tau K [thickness D]'; the message names
+The syntax is 'fix ID group ice/servo x|z sigma_target tau K [thickness D]'; the message names
 the argument and what is allowed.
 
 E: Fix ice/servo needs a periodic x boundary
 
 The servo changes the periodic box width; use 'boundary p ...'.
+
+E: Fix ice/servo z needs a 3D slab with a periodic z boundary
+
+The z servo changes the periodic box depth of a 3D slab; use 'boundary p m p'.
 
 */
