@@ -221,15 +221,7 @@ template <> struct KernelTypes<true> {
 };
 
 // One step of lanes [0, nlanes) of the batch on its block of history rows: IceBond::step, or
-// step_plane for a layer in the x-y plane. On x86-64 the function is compiled twice, for the
-// baseline (SSE2: a Pack in two registers) and for x86-64-v3 (AVX2: one register; no fused
-// multiply-adds, as the package is compiled with -ffp-contract=off), and the loader picks the
-// one the processor runs; the kernel is inlined into each (flatten).
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define ICE_SIMD_TARGETS __attribute__((flatten, target_clones("arch=x86-64-v3", "default")))
-#else
-#define ICE_SIMD_TARGETS __attribute__((flatten))
-#endif
+// step_plane for a layer in the x-y plane (ICE_SIMD_TARGETS: for the baseline and for AVX2).
 template <bool Plane, bool Breakable>
 ICE_SIMD_TARGETS void step_batch(Batch &B, const double *records, double (*hist)[W], int nlanes,
                                  const Coeffs *uniform, int pairing, double dt)

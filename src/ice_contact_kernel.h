@@ -17,9 +17,12 @@
 #define LMP_ICE_CONTACT_KERNEL_H
 
 #include <cmath>
+#include "ice_simd.h"
 
 namespace LAMMPS_NS {
 namespace IceContact {
+using std::fabs;
+using std::sqrt;
 
 struct Pair {
   double del[3];            // x_i - x_j
@@ -27,30 +30,31 @@ struct Pair {
   const double *vi, *vj, *wi, *wj;
 };
 
-struct Law {
-  double kn, kt, mu;        // K^n, K^s [N/m], friction coefficient
+template <class T> struct LawT {
+  T kn, kt, mu;             // K^n, K^s [N/m], friction coefficient
 };
+typedef LawT<double> Law;
 
 // The spring's force F^s = -K^s shear (N components), scaled back with the spring onto the
-// Coulomb cone where K^s |shear| > mu |F^n| (Eq. 3); touch() and touch_plane() share it.
-template <int N>
-inline void tangential_force(const Law &law, double Fn, bool update, double *shear, double Ft[N])
+// Coulomb cone where K^s |shear| > mu |F^n| (Eq. 3); touch() and touch_plane() share it. T is
+// double for one pair, or a pack of pairs (ice_simd.h), so the cone's choice is a select: the
+// chosen values are the branches' own, bit for bit.
+template <int N, class T>
+inline void tangential_force(const LawT<T> &law, const T &Fn, bool update, T *shear, T Ft[N])
 {
-  double s2 = shear[0] * shear[0];
+  T s2 = shear[0] * shear[0];
   for (int k = 1; k < N; k++) s2 += shear[k] * shear[k];
-  const double shrmag = std::sqrt(s2);
+  const T shrmag = sqrt(s2);
   for (int k = 0; k < N; k++) Ft[k] = -(law.kt * shear[k]);
-  const double Ft_shear = law.kt * shrmag;
-  const double Ft_friction = law.mu * std::fabs(Fn);
-  if (Ft_shear > Ft_friction) {                                         // Eq. 3
-    if (shrmag != 0.0) {
-      const double ratio = Ft_friction / Ft_shear;
-      for (int k = 0; k < N; k++) Ft[k] *= ratio;
-      if (update)
-        for (int k = 0; k < N; k++) shear[k] = -Ft[k] / law.kt;
-    } else {
-      for (int k = 0; k < N; k++) Ft[k] = 0.0;
-    }
+  const T Ft_shear = law.kt * shrmag;
+  const T Ft_friction = law.mu * fabs(Fn);
+  const auto slip = Ft_shear > Ft_friction;                             // Eq. 3
+  const auto still = shrmag == T(0.0);                                  // no spring to scale
+  const T ratio = Ft_friction / Ft_shear;                               // (used where slip and not still)
+  for (int k = 0; k < N; k++) {
+    const T scaled = Ft[k] * ratio;
+    if (update) shear[k] = select(slip, select(still, shear[k], -scaled / law.kt), shear[k]);
+    Ft[k] = select(slip, select(still, T(0.0), scaled), Ft[k]);
   }
 }
 
@@ -104,35 +108,44 @@ inline void touch(const Law &law, const Pair &p, double dt, bool update, double 
   tj[2] = -crj * tor3;
 }
 
-// touch() for a pair in the x-y plane (a layer kept there by fix ice/2d: del_z = 0, v_z = 0,
-// omega_x = omega_y = 0, so the spring's z component stays 0): the same arithmetic on the
-// components that are not zero, in the same order, so the force's x and y and the torques' z
-// are those of touch() to the last bit; f_z and the torques' x and y are 0 and not computed.
-inline void touch_plane(const Law &law, const Pair &p, double dt, bool update, double *shear, double fi[2],
-                        double &tiz, double &tjz)
+// A touching pair in the x-y plane (a layer kept there by fix ice/2d: del_z = 0, v_z = 0,
+// omega_x = omega_y = 0), for one pair (T = double) or a pack of pairs
+template <class T> struct PlanePairT {
+  T dx, dy, rsq, radi, radj;   // x_i - x_j, |x_i - x_j|^2, the radii
+  T vix, viy, vjx, vjy;        // the velocities
+  T wiz, wjz;                  // the spins
+};
+
+// touch() for a pair in the x-y plane: the spring's z component stays 0, and the same
+// arithmetic on the components that are not zero, in the same order, gives the force's x and y
+// and the torques' z of touch() to the last bit; f_z and the torques' x and y are 0 and not
+// computed. `shear` holds the spring's x and y.
+template <class T>
+inline void touch_plane(const LawT<T> &law, const PlanePairT<T> &p, double dt, bool update, T *shear, T fi[2], T &tiz,
+                        T &tjz)
 {
-  const double r = std::sqrt(p.rsq);
-  const double rinv = 1.0 / r;
-  const double enx = p.del[0] * rinv, eny = p.del[1] * rinv;
-  const double vr1 = p.vi[0] - p.vj[0], vr2 = p.vi[1] - p.vj[1];
-  const double vn = vr1 * enx + vr2 * eny;
-  const double vt1 = vr1 - vn * enx, vt2 = vr2 - vn * eny;
-  const double deltan = (p.radi + p.radj) - r;
-  const double cri = p.radi - 0.5 * deltan, crj = p.radj - 0.5 * deltan;
-  const double wr3 = (cri * p.wi[2] + crj * p.wj[2]) * rinv;
-  const double vtr1 = vt1 - (0.0 - p.del[1] * wr3);   // touch()'s (del_z wr2 - del_y wr3), del_z wr2 = +0
-  const double vtr2 = vt2 - p.del[0] * wr3;
-  const double Fn = law.kn * deltan;                                    // Eq. 1
+  const T r = sqrt(p.rsq);
+  const T rinv = T(1.0) / r;
+  const T enx = p.dx * rinv, eny = p.dy * rinv;
+  const T vr1 = p.vix - p.vjx, vr2 = p.viy - p.vjy;
+  const T vn = vr1 * enx + vr2 * eny;
+  const T vt1 = vr1 - vn * enx, vt2 = vr2 - vn * eny;
+  const T deltan = (p.radi + p.radj) - r;
+  const T cri = p.radi - T(0.5) * deltan, crj = p.radj - T(0.5) * deltan;
+  const T wr3 = (cri * p.wiz + crj * p.wjz) * rinv;
+  const T vtr1 = vt1 - (T(0.0) - p.dy * wr3);   // touch()'s (del_z wr2 - del_y wr3), del_z wr2 = +0
+  const T vtr2 = vt2 - p.dx * wr3;
+  const T Fn = law.kn * deltan;                                         // Eq. 1
   if (update) {                                                         // Eq. 2
-    shear[0] += vtr1 * dt;
-    shear[1] += vtr2 * dt;
-    const double rsht = shear[0] * enx + shear[1] * eny;
+    shear[0] += vtr1 * T(dt);
+    shear[1] += vtr2 * T(dt);
+    const T rsht = shear[0] * enx + shear[1] * eny;
     shear[0] -= rsht * enx;
     shear[1] -= rsht * eny;
   }
-  double Ft[2];
+  T Ft[2];
   tangential_force<2>(law, Fn, update, shear, Ft);
-  const double tor3 = enx * Ft[1] - eny * Ft[0];
+  const T tor3 = enx * Ft[1] - eny * Ft[0];
   fi[0] = Fn * enx + Ft[0];
   fi[1] = Fn * eny + Ft[1];
   tiz = -cri * tor3;

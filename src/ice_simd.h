@@ -13,6 +13,16 @@
 #include <Eigen/Core>
 #include <cmath>
 
+// A function of Packs compiled twice on x86-64, for the baseline (SSE2: a Pack in two
+// registers) and for x86-64-v3 (AVX2: one register; no fused multiply-adds, as the package is
+// compiled with -ffp-contract=off), the loader picking the one the processor runs; the kernels
+// are inlined into each (flatten).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define ICE_SIMD_TARGETS __attribute__((flatten, target_clones("arch=x86-64-v3", "default")))
+#else
+#define ICE_SIMD_TARGETS __attribute__((flatten))
+#endif
+
 namespace LAMMPS_NS {
 namespace IceSimd {
 
@@ -76,10 +86,9 @@ inline void transpose(const double *r0, const double *r1, const double *r2, cons
 
 }  // namespace IceSimd
 
-namespace IceBond {
-// the branch-free choice, for one bond (the Pack form is found by argument-dependent lookup)
+// the branch-free choice for one bond or pair, as the kernels write it for either type (the Pack
+// form is found by argument-dependent lookup)
 inline double select(bool c, double a, double b) { return c ? a : b; }
-}  // namespace IceBond
 }  // namespace LAMMPS_NS
 
 namespace Eigen {

@@ -36,6 +36,105 @@ using namespace LIGGGHTS::ContactModels;
 // distinct from the hash codes of pair gran's model combinations (which fit in 30 bits)
 static const int64_t HASHCODE = (int64_t) 0x1CE << 32;
 
+namespace {
+using IceSimd::LANES;
+using IceSimd::Pack;
+
+// Up to BATCH touching pairs of a layer, by component (the kernel's inputs and outputs). The
+// batch is several Packs long, so that its lanes, stored one by one, are in the cache by the time
+// the kernel loads them as vectors (a load right after the stores would wait for them).
+enum { BATCH = 8 * LANES };
+struct PlaneLanes {
+  alignas(32) double dx[BATCH], dy[BATCH], rsq[BATCH], radi[BATCH], radj[BATCH];
+  alignas(32) double vix[BATCH], viy[BATCH], vjx[BATCH], vjy[BATCH], wiz[BATCH], wjz[BATCH];
+  alignas(32) double kn[BATCH], kt[BATCH], mu[BATCH], shear0[BATCH], shear1[BATCH];
+  alignas(32) double fx[BATCH], fy[BATCH], tiz[BATCH], tjz[BATCH];
+};
+
+inline Pack load(const double *a) { return Pack(*reinterpret_cast<const IceSimd::Doubles *>(a)); }
+inline void store(const Pack &p, double *a) { *reinterpret_cast<IceSimd::Doubles *>(a) = p.v; }
+
+// touch_plane on the batch's first n pairs (n a multiple of LANES), LANES at once (a lane's
+// numbers are the scalar kernel's, bit for bit)
+ICE_SIMD_TARGETS void touch_plane_lanes(PlaneLanes &b, int n, double dt, bool update)
+{
+  for (int g = 0; g < n; g += LANES) {
+    const IceContact::LawT<Pack> law = {load(b.kn + g), load(b.kt + g), load(b.mu + g)};
+    const IceContact::PlanePairT<Pack> p = {load(b.dx + g), load(b.dy + g), load(b.rsq + g), load(b.radi + g),
+                                            load(b.radj + g), load(b.vix + g), load(b.viy + g), load(b.vjx + g),
+                                            load(b.vjy + g), load(b.wiz + g), load(b.wjz + g)};
+    Pack shear[2] = {load(b.shear0 + g), load(b.shear1 + g)}, fi[2], tiz, tjz;
+    IceContact::touch_plane(law, p, dt, update, shear, fi, tiz, tjz);
+    store(shear[0], b.shear0 + g);
+    store(shear[1], b.shear1 + g);
+    store(fi[0], b.fx + g);
+    store(fi[1], b.fy + g);
+    store(tiz, b.tiz + g);
+    store(tjz, b.tjz + g);
+  }
+}
+
+// The touching pairs of a layer, gathered BATCH at a time and stepped together
+class PlaneBatch {
+ public:
+  bool full() const { return n_ == BATCH; }
+  void add(int i, int j, const IceContact::Pair &p, double radj, const double *vj, double wjz, double kn, double kt,
+           double mu, double *shear)
+  {
+    PlaneLanes &b = lanes_;
+    i_[n_] = i;
+    j_[n_] = j;
+    shear_[n_] = shear;
+    b.dx[n_] = p.del[0];
+    b.dy[n_] = p.del[1];
+    b.rsq[n_] = p.rsq;
+    b.radi[n_] = p.radi;
+    b.radj[n_] = radj;
+    b.vix[n_] = p.vi[0];
+    b.viy[n_] = p.vi[1];
+    b.vjx[n_] = vj[0];
+    b.vjy[n_] = vj[1];
+    b.wiz[n_] = p.wi[2];
+    b.wjz[n_] = wjz;
+    b.kn[n_] = kn;
+    b.kt[n_] = kt;
+    b.mu[n_] = mu;
+    b.shear0[n_] = shear[0];
+    b.shear1[n_] = shear[1];
+    n_++;
+  }
+  // steps the pairs gathered, stores their springs and hands each, in order, to
+  // apply(i, j, fi, tiz, tjz, del, shear)
+  template <class Apply> void step(double dt, bool update, Apply &apply)
+  {
+    if (n_ == 0) return;
+    PlaneLanes &b = lanes_;
+    const int lanes = (n_ + LANES - 1) / LANES * LANES;
+    for (int l = n_; l < lanes; l++) copy_lane(0, l);   // spare lanes: a pair's numbers, not used
+    touch_plane_lanes(b, lanes, dt, update);
+    for (int l = 0; l < n_; l++) {
+      shear_[l][0] = b.shear0[l];
+      shear_[l][1] = b.shear1[l];
+      const double fi[2] = {b.fx[l], b.fy[l]}, del[2] = {b.dx[l], b.dy[l]};
+      apply(i_[l], j_[l], fi, b.tiz[l], b.tjz[l], del, shear_[l]);
+    }
+    n_ = 0;
+  }
+
+ private:
+  PlaneLanes lanes_;
+  int n_ = 0, i_[BATCH], j_[BATCH];
+  double *shear_[BATCH];
+  void copy_lane(int from, int to)
+  {
+    PlaneLanes &b = lanes_;
+    for (double *a : {b.dx, b.dy, b.rsq, b.radi, b.radj, b.vix, b.viy, b.vjx, b.vjy, b.wiz, b.wjz, b.kn, b.kt, b.mu,
+                      b.shear0, b.shear1})
+      a[to] = a[from];
+  }
+};
+}  // namespace
+
 PairGranIce::PairGranIce(LAMMPS *lmp) : PairGran(lmp), plane_(false) {}
 
 void PairGranIce::register_history()
@@ -157,7 +256,8 @@ void PairGranIce::compute_force(int eflag, int vflag, int addflag)
 }
 
 // The force loop; Tally: the virial and compute pair/gran/local, which the plain steps skip;
-// Plane: touch_plane, the force's z and the torques' x and y left out (0).
+// Plane: touch_plane, the force's z and the torques' x and y left out (0), on batches of LANES
+// touching pairs at once (PlaneBatch).
 template <bool Tally, bool Plane>
 void PairGranIce::loop(int addflag)
 {
@@ -173,6 +273,25 @@ void PairGranIce::loop(int addflag)
   int **first_flag = listgranhistory->firstneigh;
   double **first_hist = listgranhistory->firstdouble;
   IceContact::Pair p;
+  PlaneBatch batch;
+  // the batch's pairs, in the order they came: forces, torques and springs, as the scalar loop
+  // adds them (the same sums in the same order)
+  auto apply = [&](int i, int j, const double *fi, double tiz, double tjz, const double *del, double *shear) {
+    if (compute) {
+      f[i][0] += fi[0];
+      f[i][1] += fi[1];
+      torque[i][2] += tiz;
+      if (newton || j < nlocal) {
+        f[j][0] -= fi[0];
+        f[j][1] -= fi[1];
+        torque[j][2] += tjz;
+      }
+    }
+    if (Tally) {
+      const double fi3[3] = {fi[0], fi[1], 0.0}, ti3[3] = {0.0, 0.0, tiz}, del3[3] = {del[0], del[1], 0.0};
+      tally(addflag, i, j, shear, fi3, ti3, del3);
+    }
+  };
   for (int ii = 0; ii < list->inum; ii++) {
     const int i = list->ilist[ii];
     const int *jlist = list->firstneigh[i];
@@ -199,39 +318,50 @@ void PairGranIce::loop(int addflag)
         continue;
       }
       flags[jj] |= CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL;
+      const int t = it + type[j] - 1;
+      if (Plane) {
+        batch.add(i, j, p, radius[j], v[j], omega[j][2], kn_[t], kt_[t], mu_[t], shear);
+        if (batch.full()) batch.step(dt, update_history, apply);
+        continue;
+      }
       p.radj = radius[j];
       p.vj = v[j];
       p.wj = omega[j];
-      const int t = it + type[j] - 1;
       const IceContact::Law law = {kn_[t], kt_[t], mu_[t]};
-      double fi[3] = {0.0, 0.0, 0.0}, ti[3] = {0.0, 0.0, 0.0}, tj[3] = {0.0, 0.0, 0.0};
-      if (Plane)
-        IceContact::touch_plane(law, p, dt, update_history, shear, fi, ti[2], tj[2]);
-      else
-        IceContact::touch(law, p, dt, update_history, shear, fi, ti, tj);
+      double fi[3], ti[3], tj[3];
+      IceContact::touch(law, p, dt, update_history, shear, fi, ti, tj);
       if (compute) {
-        for (int k = 0; k < (Plane ? 2 : 3); k++) f[i][k] += fi[k];
-        for (int k = Plane ? 2 : 0; k < 3; k++) torque[i][k] += ti[k];
-        if (newton || j < nlocal) {
-          for (int k = 0; k < (Plane ? 2 : 3); k++) f[j][k] -= fi[k];
-          for (int k = Plane ? 2 : 0; k < 3; k++) torque[j][k] += tj[k];
+        for (int k = 0; k < 3; k++) {
+          f[i][k] += fi[k];
+          torque[i][k] += ti[k];
         }
-      }
-      if (Tally) {
-        if (cpl() && addflag) {
-          SurfacesIntersectData sidata;
-          sidata.i = i;
-          sidata.j = j;
-          sidata.contact_history = shear;
-          ForceData forces;
+        if (newton || j < nlocal)
           for (int k = 0; k < 3; k++) {
-            forces.delta_F[k] = fi[k];
-            forces.delta_torque[k] = ti[k];
+            f[j][k] -= fi[k];
+            torque[j][k] += tj[k];
           }
-          cpl_add_pair(sidata, forces);
-        }
-        if (evflag) ev_tally_xyz(i, j, nlocal, newton, 0.0, 0.0, fi[0], fi[1], fi[2], p.del[0], p.del[1], p.del[2]);
       }
+      if (Tally) tally(addflag, i, j, shear, fi, ti, p.del);
     }
   }
+  if (Plane) batch.step(dt, update_history, apply);   // the last pairs
+}
+
+// compute pair/gran/local's record and the virial of one pair (force fi on i, torque ti on i)
+void PairGranIce::tally(int addflag, int i, int j, double *shear, const double fi[3], const double ti[3],
+                        const double del[3])
+{
+  if (cpl() && addflag) {
+    SurfacesIntersectData sidata;
+    sidata.i = i;
+    sidata.j = j;
+    sidata.contact_history = shear;
+    ForceData forces;
+    for (int k = 0; k < 3; k++) {
+      forces.delta_F[k] = fi[k];
+      forces.delta_torque[k] = ti[k];
+    }
+    cpl_add_pair(sidata, forces);
+  }
+  if (evflag) ev_tally_xyz(i, j, atom->nlocal, force->newton_pair, 0.0, 0.0, fi[0], fi[1], fi[2], del[0], del[1], del[2]);
 }

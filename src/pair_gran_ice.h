@@ -38,6 +38,7 @@ class PairGranIce : public PairGran {
   void register_history();
   void check_plane();
   template <bool Tally, bool Plane> void loop(int addflag);
+  void tally(int addflag, int i, int j, double *shear, const double fi[3], const double ti[3], const double del[3]);
 };
 
 }

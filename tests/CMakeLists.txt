@@ -14,6 +14,12 @@ target_link_libraries(test_ice_bond_kernel PRIVATE GTest::gtest_main Eigen3::Eig
 target_compile_options(test_ice_bond_kernel PRIVATE -fno-math-errno -ffp-contract=off -Wno-psabi)
 gtest_discover_tests(test_ice_bond_kernel)
 
+add_executable(test_ice_contact_kernel unit/test_ice_contact_kernel.cpp)
+target_include_directories(test_ice_contact_kernel PRIVATE "${PROJECT_SOURCE_DIR}/src")
+target_link_libraries(test_ice_contact_kernel PRIVATE GTest::gtest_main Eigen3::Eigen)
+target_compile_options(test_ice_contact_kernel PRIVATE -fno-math-errno -ffp-contract=off -Wno-psabi)
+gtest_discover_tests(test_ice_contact_kernel)
+
 add_executable(test_ice_wave_dispersion unit/test_ice_wave_dispersion.cpp)
 target_include_directories(test_ice_wave_dispersion PRIVATE "${PROJECT_SOURCE_DIR}/src")
 target_link_libraries(test_ice_wave_dispersion PRIVATE GTest::gtest_main)
