@@ -7,7 +7,9 @@ nu = 0.3, sigma_t = 2.7 MPa, sigma_c = 9.7 MPa), tolerance 5 %:
     the dt its header gives (the same specimen) yields the modulus and the tensile strength the
     header states (its 4 digits), and the bond coefficients the engine echoes are the file's (k^n = stiffness E / D,
     k^s = shear_ratio k^n, sigma_max = strength E, tau_max = tau_ratio sigma_max);
-  - run again, it takes every test from its cache (no engine run) and writes the same file."""
+  - run again, it takes every test from its cache (no engine run) and writes the same file;
+  - a 3D slab (--layers 2): one round runs the deck's -var dim 3 and writes a file whose header
+    names the slab and -var dim 3; the slab's folder with a layer's recipe stops with a message."""
 import importlib.machinery
 import os
 import re
@@ -62,3 +64,25 @@ again = time.time() - t0
 strip = lambda s: re.sub(r"commit \w+", "", s)
 lmp.check(p2.returncode == 0 and strip(open(MAT).read()) == strip(before) and again < 0.3 * first,
           "run again: every test from the cache (%.1f s against %.1f s), the same file" % (again, first))
+
+# a 3D slab (--layers 2, 0.8 m x 1.6 m): one round at the seed's parameters, tested with the
+# deck's -var dim 3 (no target within 5 % yet: exit 1, the file written all the same), its
+# header naming the slab and the -var dim 3 it needs; the same folder with another recipe stops
+SLAB = os.path.join(lmp.ROOT, "out", "test_calibrate_slab")
+shutil.rmtree(SLAB, ignore_errors=True)
+SLAB_MAT = os.path.join(SLAB, "slab.in")
+slab_cmd = ["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "calibrate"), "slab", "--width", "0.8", "--height",
+            "1.6", "--layers", "2", "--seed", "3", "--tol", "0.05", "--rounds", "1", "--out", SLAB, "--material", SLAB_MAT]
+p3 = subprocess.run(slab_cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=lmp.ROOT)
+slab_text = open(SLAB_MAT).read() if os.path.exists(SLAB_MAT) else ""
+got = re.search(r"achieved: E = (\S+) Pa, nu = (\S+),", slab_text)
+lmp.check(p3.returncode == 1 and "targets not met" in p3.stdout and got is not None
+          and "x 2 mean diameters in z (a 3D slab" in slab_text and re.search(r"^# use: .* -var dim 3 ", slab_text, re.M),
+          "3D slab: one round, the file written with the slab's recipe and -var dim 3:\n" + p3.stdout[-800:])
+E3, nu3 = (float(v) for v in got.groups())
+lmp.check(1e9 < E3 < 6e9 and 0.05 < nu3 < 0.3, "3D slab at the seed's parameters: E %.3g GPa, nu %.3f (softer than "
+          "the target, as the layer)" % (E3 / 1e9, nu3))
+p4 = subprocess.run(slab_cmd[:slab_cmd.index("--layers")] + slab_cmd[slab_cmd.index("--seed"):], stdout=subprocess.PIPE,
+                    stderr=subprocess.STDOUT, text=True, cwd=lmp.ROOT)
+lmp.check(p4.returncode != 0 and "holds a specimen of another recipe" in p4.stdout,
+          "the slab's folder with a layer's recipe stops: " + p4.stdout.strip()[-200:])
