@@ -15,7 +15,12 @@ energy: the same wave over 10 periods with the water (rho_w = 1025) and without 
         contacts' and the time step's drift). The two drifts are not compared more closely: each
         moves by 2x with the runs' last bits (0.17 % wet against 0.12 or 0.27 % dry for two
         roundings of the same scene); the water's own conservation, 1e-5 over 20 periods, is in
-        tests/unit/test_ice_water_columns.cpp.
+        tests/unit/test_ice_water_columns.cpp. Issue #16's check 3: the wave on water with the
+        contact springs at 1e-6 of the seed's (tests/decks/no_contacts.in) keeps ice + water to
+        1e-5 of its energy over the 10 periods (5e-6 measured; 2e-6 at dt/2): the bonds, the
+        water's implicit added mass and the time step conserve it; what the seed's contacts add
+        (1.7e-3; 3e-4 at dt/2, 1.6e-4 at dt/4) is their switch at the bonded pairs' rest length
+        (docs/stability.md, "Long free runs").
 sea:    'start modes FILE' (the irregular sea of scripts/jonswap): a file holding the travelling
         wave's one mode gives the same run as 'start travelling' to round-off; two modes (k2 and
         2 k2, phase 0.7 on the first) start as their sum: just after tau = 0 the amplitude on
@@ -76,6 +81,10 @@ elif mode == "energy":
     lmp.check(drift_dry < 5e-3 and drift_wet < 5e-3,
               "ice + water drift %.3g of their energy over 10 periods, the dry floe %.3g (both < 5e-3)"
               % (drift_wet, drift_dry))
+    bare = wave("wet_no_contacts", tau_end=20, material=os.path.join(lmp.ROOT, "tests", "decks", "no_contacts.in"))
+    drift_bare = np.abs(bare[:, 3] - bare[0, 3]).max() / bare[0, 3]
+    lmp.check(drift_bare < 1e-5, "without the contacts' switch ice + water keep their energy to %.3g over 10 periods "
+              "(< 1e-5)" % drift_bare)
 elif mode == "sea":
     length = lmp.data_box(spec)[0]
     k = 2 * math.pi / length
