@@ -185,6 +185,10 @@ void FixIceWater::init()
   if (strcmp(f->style, "store/state") != 0 || !f->peratom_flag || f->size_peratom_cols < 2)
     error->all(FLERR, ("Fix ice/water: the reference '" + std::string(id_ref) + "' must be a fix store/state "
                        "whose first two values are x y (e.g. 'fix ref all store/state 0 x y')").c_str());
+  if (f->nevery != 0)
+    error->all(FLERR, ("Fix ice/water: the reference '" + std::string(id_ref) + "' must hold the positions at rest "
+                       "('fix ID group store/state 0 x y'), not refresh them every " + std::to_string(f->nevery) +
+                       " steps").c_str());
   ref = static_cast<FixStoreState *>(f);
   for (int i = 0; i < modify->nfix; i++)
     if (strcmp(modify->fix[i]->style, "wave/ice") == 0 && (group->bitmask[modify->fix[i]->igroup] & groupbit))
@@ -265,11 +269,18 @@ void FixIceWater::setup(int vflag)
 
 // The group's local atoms by column: those of column c are order[start[c]] .. order[start[c+1]-1],
 // in increasing index (so each column's sums add in the atoms' order). Atoms change rank or order
-// only at neighbor builds (exchange, sort), so this is found again only after one.
+// only at neighbor builds (exchange, sort), so this is found again only after one, or after
+// build_columns (each run's setup). Collective (the shared columns): called from post_force and
+// build_columns only, on every rank alike.
 void FixIceWater::locate_atoms()
 {
   const int nlocal = atom->nlocal, n = columns->size();
-  if (located_build == neighbor->ncalls && nlocated == nlocal) return;
+  if (located_build == neighbor->ncalls) {   // the same decision on every rank
+    if (nlocated != nlocal)
+      error->one(FLERR, "Fix ice/water: the atoms changed without a neighbor build (a fix that adds or removes "
+                 "atoms without reneighboring?)");
+    return;
+  }
   double **xref = ref->array_atom;
   int *mask = atom->mask;
   std::vector<int> column(nlocal);   // -1: not in the group
@@ -300,25 +311,6 @@ void FixIceWater::locate_atoms()
   }
   nlocated = nlocal;
   located_build = neighbor->ncalls;
-}
-
-// per column c: out[c] = the sum of first(j) and out[n + c] that of second(j) over the group's
-// atoms in c (j: the atom's place in order), over all ranks
-template <class First, class Second>
-void FixIceWater::column_totals(First first, Second second, std::vector<double> &out)
-{
-  locate_atoms();
-  const int n = columns->size();
-  for (int c = 0; c < n; c++) {
-    double one = 0.0, two = 0.0;
-    for (int j = start[c]; j < start[c + 1]; j++) {
-      one += first(j);
-      two += second(j);
-    }
-    partial[c] = one;
-    partial[n + c] = two;
-  }
-  MPI_Allreduce(partial.data(), out.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
 }
 
 // The columns' sums go to every rank as one message of N + (shared columns) values: per column
@@ -435,18 +427,23 @@ void FixIceWater::energies()
 {
   if (energy_step == update->ntimestep) return;
   energy_step = update->ntimestep;
-  double **x = atom->x, **v = atom->v, **xref = ref->array_atom;
+  double **x = atom->x, **v = atom->v, *rmass = atom->rmass, **xref = ref->array_atom;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal, n = columns->size();
-  std::vector<double> all(2 * n);
-  column_totals([&](int j) { return displacement(x, j); }, [&](int j) { return atom_mass[j] * v[order[j]][1]; }, all);
+  // from the atoms as they are (not post_force's grouping, which a command between runs may
+  // have made stale on some ranks only): per column m (y - y_ref) and m v_y
+  std::vector<double> mine(2 * n, 0.0), all(2 * n);
   double drift = 0.0, drift_all;
   for (int i = 0; i < nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
+    const int c = column_of(xref[i][0]);
+    mine[c] += rmass[i] * (x[i][1] - xref[i][1]);
+    mine[n + c] += rmass[i] * v[i][1];
     double dx = std::fabs(x[i][0] - xref[i][0]);
     dx = std::fmod(dx, length);
     drift = std::fmax(drift, std::fmin(dx, length - dx));
   }
+  MPI_Allreduce(mine.data(), all.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&drift, &drift_all, 1, MPI_DOUBLE, MPI_MAX, world);
   std::vector<double> W(n), V(n);
   for (int c = 0; c < n; c++) {

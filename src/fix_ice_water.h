@@ -49,7 +49,7 @@ class FixIceWater : public Fix {
   double length, xlo, width;     // the periodic length, its start, a column's width
   std::vector<double> mass;      // per column
   std::vector<double> accel;     // the columns' accelerations of the last solve (the next start)
-  std::vector<double> partial;   // per column, this rank's share of two sums (column_totals)
+  std::vector<double> partial;   // this rank's part of the sums (post_force)
   std::vector<double> sums;      // the sums over all ranks (post_force: F - G W, the shared F)
   std::vector<double> rhs;       // per column: F - G W (post_force)
   std::vector<double> column_force;   // per column: F (this rank's part, then the whole)
@@ -65,8 +65,6 @@ class FixIceWater : public Fix {
   int column_of(double xref) const;
   void locate_atoms();
   double displacement(double **x, int j) const { return atom_mass[j] * (x[order[j]][1] - atom_yref[j]); }   // m (y - y_ref)
-  template <class First, class Second>
-  void column_totals(First first, Second second, std::vector<double> &out);
   bool driving() const;
   void read_modes(const char *file);
   void driven_accel(std::vector<double> &a) const;

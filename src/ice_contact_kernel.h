@@ -50,7 +50,7 @@ inline void tangential_force(const LawT<T> &law, const T &Fn, bool update, T *sh
   const T Ft_friction = law.mu * fabs(Fn);
   const auto slip = Ft_shear > Ft_friction;                             // Eq. 3
   const auto still = shrmag == T(0.0);                                  // no spring to scale
-  const T ratio = Ft_friction / Ft_shear;                               // (used where slip and not still)
+  const T ratio = Ft_friction / select(slip, Ft_shear, T(1.0));        // (used where slip: Ft_shear > 0)
   for (int k = 0; k < N; k++) {
     const T scaled = Ft[k] * ratio;
     if (update) shear[k] = select(slip, select(still, shear[k], -scaled / law.kt), shear[k]);

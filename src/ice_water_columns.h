@@ -52,7 +52,8 @@ class Columns {
     }
     for (int j = 0; j < 2 * modes_; j++) {
       symbol2_[j] = symbol_[j / 2];
-      weight2_[j] = ((j / 2 == 0 || j / 2 * 2 == n) ? 1.0 : 2.0) / n;
+      const bool alone = j / 2 == 0 || j / 2 * 2 == n;   // mode 0 and, n even, mode n/2: real
+      weight2_[j] = (alone ? (j % 2 ? 0.0 : 1.0) : 2.0) / n;   // their imaginary parts count for nothing
     }
   }
   ~Columns()
@@ -79,7 +80,7 @@ class Columns {
     }
     mass_ = mass;
     mean /= n_;
-    for (int j = 0; j < 2 * modes_; j++) precond2_[j] = 1.0 / (mean + symbol_[j / 2]);
+    for (int j = 0; j < 2 * modes_; j++) precond2_[j] = weight2_[j] == 0.0 ? 0.0 : 1.0 / (mean + symbol_[j / 2]);
   }
 
   // out = K v (the added mass's force per unit acceleration)
@@ -144,7 +145,8 @@ class Columns {
   std::vector<double> symbol_, mass_;   // K's symbol per mode 0..n/2; the columns' masses
   // per value of a spectrum (re and im of each mode): K's symbol, the preconditioner's, and the
   // weight of the value in a dot product (Parseval: 2/n, as a mode's conjugate twin counts too,
-  // but 1/n for mode 0 and, n even, mode n/2)
+  // but 1/n for mode 0 and, n even, mode n/2, whose imaginary parts, 0 for a real vector, get
+  // weight and preconditioner 0, so that nothing there can enter the iteration)
   std::vector<double> symbol2_, precond2_, weight2_;
   std::vector<double> p_, q_;                    // the solver's work vectors in real space
   std::vector<double> r_hat_, p_hat_;           // and as spectra

@@ -77,6 +77,8 @@ TEST(WaterColumns, SolveMatchesDenseCholesky)
     for (int c = 0; c < N; c++) EXPECT_NEAR(a[c], ref(c), 1e-11 * ref.cwiseAbs().maxCoeff()) << N;
     // started from the answer, no iteration is needed; equal masses: the preconditioner is exact
     EXPECT_EQ(cols.solve(rhs, a, 1e-10, 200), 0) << N;
+    std::vector<double> c(N, 0.0);
+    EXPECT_EQ(cols.solve(rhs, c, 1e-13, 2), -1) << N;   // unequal masses: not in 2 iterations
     cols.set_masses(std::vector<double>(N, 30.0));
     std::vector<double> b(N, 0.0);
     EXPECT_LE(cols.solve(rhs, b, 1e-13, 200), 1) << N;
