@@ -498,22 +498,30 @@ def clear_run(run):
             ic.remove(os.path.join(run, name))
 
 
+def box_lengths(path):
+    """A data file's box lengths in x, y and z."""
+    lines = open(path).read().splitlines()
+    return [next(float(l.split()[1]) - float(l.split()[0]) for l in lines if l.endswith("%slo %shi" % (d, d)))
+            for d in "xyz"]
+
+
 def data_spheres(path):
     """A data file's box length in x and its spheres as rows (id, x, y, diameter, density)."""
     text = open(path).read()
-    length = next(float(l.split()[1]) - float(l.split()[0]) for l in text.splitlines() if l.endswith("xlo xhi"))
+    length = box_lengths(path)[0]
     rows = [l.split() for l in text.split("Atoms")[1].split("\n\n")[1].splitlines()]
     return length, np.array([[float(w[0]), float(w[2]), float(w[3]), float(w[5]), float(w[6])] for w in rows if len(w) >= 7])
 
 
-def bending(run, data, A2, omega, dt, E=6e9, phi=0.82, slices=32):
+def bending(run, data, A2, omega, dt, E=6e9, phi=0.82, slices=32, depth=None):
     """Elastic bending of a floe under fix wave/ice, frame by frame, against Euler-Bernoulli
     (sigma_xx = E_eff eta A2 k2^2 cos(k2 x - omega t), eta the depth below the mid-plane):
-    the bending moment M(x) = sum(sigma_i V_i eta_i) per slice (V_i = pi r^2 / phi per unit
-    layer thickness, as the deck's sigma_xx uses) fitted by a cos + b sin of the travelling
-    phase. Returns per frame: tau, the variance the fit explains, its phase offset [rad], the
-    flexural modulus |M| / (A2 k2^2 h^3/12) with h = 1 m, and the modulus of the interior
-    particles (|eta| < 0.25 m) from their own stresses."""
+    the bending moment per unit width M(x) = sum(sigma_i V_i eta_i) per slice (a layer: V_i =
+    pi r^2 / phi per unit layer thickness; a 3D slab of the given depth in z: V_i = 4/3 pi r^3 /
+    phi / depth; both as the deck's sigma_xx uses them, phi 0.82 or 0.62) fitted by a cos + b sin
+    of the travelling phase. Returns per frame: tau, the variance the fit explains, its phase
+    offset [rad], the flexural modulus |M| / (A2 k2^2 h^3/12) with h = 1 m, and the modulus of
+    the interior particles (|eta| < 0.25 m) from their own stresses."""
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
     length, atoms = data_spheres(data)
@@ -529,7 +537,8 @@ def bending(run, data, A2, omega, dt, E=6e9, phi=0.82, slices=32):
         pd = p.GetPointData()
         eta = np.array([eta0[i] for i in vtk_to_numpy(pd.GetArray("id")).astype(int)])
         s = vtk_to_numpy(pd.GetArray("sxx_E")) * E
-        volume = np.pi * vtk_to_numpy(pd.GetArray("radius")) ** 2 / phi
+        radius = vtk_to_numpy(pd.GetArray("radius"))
+        volume = np.pi * radius ** 2 / phi if depth is None else 4.0 / 3.0 * np.pi * radius ** 3 / phi / depth
         t = (f.step - series[0].step) * dt
         edges = np.linspace(0.0, length, slices + 1)
         where = np.minimum(np.digitize(x % length, edges) - 1, slices - 1)
