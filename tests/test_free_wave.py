@@ -2,7 +2,8 @@
 """The free floe on water (fix ice/water; input/wave/wave.in -var forcing free).
 
 still:  a flat floe at rest on still water stays at rest: every |v_y| below 1e-9 m/s over 10 s
-        (tests/decks/still_water.in; a wrong reference or a mean force would move it).
+        (tests/decks/still_water.in; a wrong reference or a mean force would move it); a
+        reference fix store/state that refreshes (N = 10) stops the deck with a message.
 ranks:  an elastic free wave (1 mm, k2 = 0.6 1/m, no friction) on 1 and 2 ranks: the wave's
         amplitude on cos and sin (wave.txt) and the energy of ice and water agree to round-off
         (1e-9 of the amplitude and of the energy) to tau = 0.5, 1100 steps (the columns are
@@ -49,6 +50,16 @@ if mode == "still":
     rows = lmp.thermo(text)
     worst = max(r["vmax"] for r in rows)
     lmp.check(len(rows) > 50 and worst < 1e-9, "still water: largest |v_y| over 10 s is %.3g m/s (< 1e-9)" % worst)
+    # a reference that refreshes its positions is no rest state: the fix stops, naming it
+    deck = os.path.join(OUT, "still_refreshing.in")
+    text = open(os.path.join(lmp.ROOT, "tests", "decks", "still_water.in")).read()
+    with open(deck, "w") as f:
+        f.write(text.replace("fix water all ice/water 100 ${rho_w} thickness ${D}",
+                             "fix ref all store/state 10 x y\nfix water all ice/water 100 ${rho_w} thickness ${D} "
+                             "reference ref"))
+    rc, out = lmp.run(deck, {"specimen": spec, "steps": 10}, check=False)
+    lmp.check(rc != 0 and "reference 'ref' must hold the positions at rest" in out,
+              "a refreshing reference stops: " + (out.strip().splitlines() or [""])[-1][-160:])
     sys.exit(0)
 
 spec = lmp.make_packing(os.path.join(OUT, "floe.data"), 2 * math.pi / 0.6, 1.0, 2)
