@@ -99,56 +99,53 @@ void FixIce2D::post_force(int)
   zero_out_of_plane();
 }
 
+// atom i's velocity, force, spin and torque components out of the plane set to 0
+static inline void zero_atom_out_of_plane(int i, double **v, double **f, double **omega, double **torque)
+{
+  v[i][2] = f[i][2] = 0.0;
+  omega[i][0] = omega[i][1] = 0.0;
+  torque[i][0] = torque[i][1] = 0.0;
+}
+
 void FixIce2D::zero_out_of_plane()
 {
-  double **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   int *mask = atom->mask;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    v[i][2] = f[i][2] = 0.0;
-    omega[i][0] = omega[i][1] = 0.0;
-    torque[i][0] = torque[i][1] = 0.0;
-  }
+  for (int i = 0; i < atom->nlocal; i++)
+    if (mask[i] & groupbit) zero_atom_out_of_plane(i, atom->v, atom->f, atom->omega, atom->torque);
 }
 
-// v_x, v_y and omega_z of atom i by half a step of its force and torque, as fix nve/sphere
-// (dtfrotate = dtf / INERTIA)
-static inline void half_kick(int i, double dtf, double dtfrotate, double **v, double **f, double **omega,
-                             double **torque, const double *radius, const double *rmass)
+// for each atom of the group: v_x, v_y and omega_z by half a step of its force and torque, as
+// fix nve/sphere, then then(i)
+template <class Then>
+static void half_kick_group(Atom *atom, int groupbit, double dtf, Then then)
 {
-  const double dtfm = dtf / rmass[i];
-  v[i][0] += dtfm * f[i][0];
-  v[i][1] += dtfm * f[i][1];
-  omega[i][2] += dtfrotate / (radius[i] * radius[i] * rmass[i]) * torque[i][2];
-}
-
-// fix nve/sphere's first half step and drift, in the plane
-void FixIce2D::initial_integrate(int)
-{
-  double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
+  double **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius, *rmass = atom->rmass;
   const int *mask = atom->mask;
   const double dtfrotate = dtf / INERTIA;
   for (int i = 0; i < atom->nlocal; i++) {
     if (!(mask[i] & groupbit)) continue;
-    half_kick(i, dtf, dtfrotate, v, f, omega, torque, radius, rmass);
+    const double dtfm = dtf / rmass[i];
+    v[i][0] += dtfm * f[i][0];
+    v[i][1] += dtfm * f[i][1];
+    omega[i][2] += dtfrotate / (radius[i] * radius[i] * rmass[i]) * torque[i][2];
+    then(i);
+  }
+}
+
+// fix nve/sphere's first half step and drift, in the plane
+void FixIce2D::initial_integrate(int)
+{
+  double **x = atom->x, **v = atom->v;
+  half_kick_group(atom, groupbit, dtf, [&](int i) {
     x[i][0] += dtv * v[i][0];
     x[i][1] += dtv * v[i][1];
-  }
+  });
 }
 
 // its second half step, with the out-of-plane components zeroed
 void FixIce2D::final_integrate()
 {
   double **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
-  const double *radius = atom->radius, *rmass = atom->rmass;
-  const int *mask = atom->mask;
-  const double dtfrotate = dtf / INERTIA;
-  for (int i = 0; i < atom->nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
-    half_kick(i, dtf, dtfrotate, v, f, omega, torque, radius, rmass);
-    v[i][2] = f[i][2] = 0.0;
-    omega[i][0] = omega[i][1] = 0.0;
-    torque[i][0] = torque[i][1] = 0.0;
-  }
+  half_kick_group(atom, groupbit, dtf, [&](int i) { zero_atom_out_of_plane(i, v, f, omega, torque); });
 }
