@@ -55,9 +55,11 @@ ice_generate_styles()
 set_source_files_properties(${ICE_ENGINE_SOURCES} ${ICE_MAIN_SOURCE} PROPERTIES COMPILE_OPTIONS "-w")
 # -fno-math-errno: vector roots without the errno branch (the bond loop's SIMD batches);
 # -ffp-contract=off: no fused multiply-adds, so the AVX2 build of the batches gives the same
-# numbers, bit for bit, as the baseline one and the unit tests (fracture amplifies round-off)
+# numbers, bit for bit, as the baseline one and the unit tests (fracture amplifies round-off);
+# -fno-semantic-interposition: a file's own functions are called directly and may be inlined,
+# not through the shared library's PLT (the engine's styles are not meant to be interposed)
 set_source_files_properties(${ICE_PACKAGE_SOURCES} PROPERTIES COMPILE_OPTIONS
-                            "-Wall;-Wextra;-Wno-unused-parameter;-Wno-psabi;-fno-math-errno;-ffp-contract=off")
+                            "-Wall;-Wextra;-Wno-unused-parameter;-Wno-psabi;-fno-math-errno;-ffp-contract=off;-fno-semantic-interposition")
 
 add_library(liggghts_ice SHARED ${ICE_ENGINE_SOURCES} ${ICE_PACKAGE_SOURCES})
 target_include_directories(liggghts_ice PUBLIC "${ICE_STAGE_DIR}")

@@ -113,8 +113,7 @@ void FixWaveIce::impose(double t, bool count_work)
   }
   const bool anchor = (update->ntimestep - origin) % IceWavePhase::ANCHOR_EVERY == 0;
   const double half_dt = 0.5 * update->dt;
-  double dw = 0.0, ahead = 0.0;
-  for (int i = 0; i < nlocal; i++) {
+  for (int i = 0; i < nlocal; i++) {   // each atom's sine and cosine at its phase now
     if (!(mask[i] & groupbit)) continue;
     double *p = phase_[i];
     const double phi = k * x[i][0] + b, delta = phi - p[PHI];
@@ -124,7 +123,13 @@ void FixWaveIce::impose(double t, bool count_work)
     } else
       IceWavePhase::advance(p[SIN], p[COS], delta);
     p[PHI] = phi;
-    const double vnew = a * (ramping ? p[COS] : p[SIN]);
+  }
+  // v_y and its work in a loop of their own: without the calls above, the sums stay in registers
+  const int trig = ramping ? COS : SIN;
+  double dw = 0.0, ahead = 0.0;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit)) continue;
+    const double vnew = a * phase_[i][trig];
     const double vold = v[i][1];
     dw += (0.5 * mass_of(i) * (vnew - vold) - fy_[i] * half_dt) * (vnew + vold);
     ahead += fy_[i] * vnew;
