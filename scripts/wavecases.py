@@ -153,23 +153,49 @@ ENSEMBLE_KEYS = ("alpha_max", "l_seed", "fragments", "fragments_multi", "fragmen
 
 def ensemble(results, keys=ENSEMBLE_KEYS):
     """The spread of results (result.json dicts of one case on several packings): per key the
-    values, their mean, sample standard deviation (n - 1; 0 for one value) and the 90 % confidence
-    interval of the mean (Student's t, n - 1 degrees of freedom; the mean itself for one value).
-    A value None (l_seed of a run in which no bond broke) is left out and counted in 'none'."""
+    values, their mean, sample standard deviation (n - 1) and the 90 % confidence interval of the
+    mean (Student's t, n - 1 degrees of freedom); with one value the SD and the interval are None
+    (one run has no spread to tell). A value None (l_seed of a run in which no bond broke, tau_95
+    of one without damage, the median fragment where no fragment holds 2 particles) is left out
+    and counted in 'none'."""
     from scipy import stats
     out = {"n": len(results), "seeds": [r.get("seed", 1) for r in results]}
     for k in keys:
         v = np.array([r[k] for r in results if r.get(k) is not None], dtype=float)
-        e = {"values": v.tolist(), "none": len(results) - len(v)}
+        e = {"values": v.tolist(), "none": len(results) - len(v), "mean": None, "sd": None, "ci90": None}
         if len(v):
-            mean = float(v.mean())
-            sd = float(v.std(ddof=1)) if len(v) > 1 else 0.0
-            half = float(stats.t.ppf(0.95, len(v) - 1) * sd / math.sqrt(len(v))) if len(v) > 1 else 0.0
-            e.update(mean=mean, sd=sd, ci90=[mean - half, mean + half])
-        else:
-            e.update(mean=None, sd=None, ci90=None)
+            e["mean"] = float(v.mean())
+        if len(v) > 1:
+            sd = float(v.std(ddof=1))
+            half = float(stats.t.ppf(0.95, len(v) - 1) * sd / math.sqrt(len(v)))
+            e.update(sd=sd, ci90=[e["mean"] - half, e["mean"] + half])
         out[k] = e
     return out
+
+
+def result_mismatch(r, expect):
+    """Why a result (result.json) is not of the runs expected (a dict of the result's keys: material,
+    tau_end, transmission, forcing, seed, layers, size), or None if it is: a table or a plot
+    takes only runs of its own parameters (a folder may hold a run made by hand with others)."""
+    defaults = {"material": "input/common/seed_ice.in", "forcing": "imposed", "seed": 1, "layers": 1}
+    for key, want in expect.items():
+        have = r.get(key, defaults.get(key))
+        if have != want:
+            return "its %s is %s, not %s" % (key.replace("_", "-"), have, want)
+    return None
+
+
+def material_root(material):
+    """The folder of the runs with a material file (scripts/calibrate), beside the seed's:
+    out/wave/material_<file name>; out/wave for the seed's own (None)."""
+    if not material or os.path.abspath(material) == os.path.join(ROOT, "input", "common", "seed_ice.in"):
+        return os.path.join(ROOT, "out", "wave")
+    return os.path.join(ROOT, "out", "wave", "material_" + os.path.splitext(os.path.basename(material))[0])
+
+
+def material_name(material):
+    """A material file as the results record it: relative to the project, or the seed's."""
+    return os.path.relpath(os.path.abspath(material), ROOT) if material else "input/common/seed_ice.in"
 
 
 def ensemble_path(case, size, transmission, root, seeds, forcing="imposed"):
@@ -178,9 +204,13 @@ def ensemble_path(case, size, transmission, root, seeds, forcing="imposed"):
 
 
 def spread(e, key, fmt="%.4f"):
-    """'mean +- sd (n)' of one key of an ensemble, '-' when no run has a value."""
+    """'mean +- sd (n)' of one key of an ensemble ('mean (1)' for one value), '-' when no run has
+    a value."""
     x = e[key]
-    return "-" if x["mean"] is None else (fmt + " +- " + fmt + " (%d)") % (x["mean"], x["sd"], len(x["values"]))
+    if x["mean"] is None:
+        return "-"
+    text = fmt % x["mean"] + ("" if x["sd"] is None else " +- " + fmt % x["sd"])
+    return "%s (%d)" % (text, len(x["values"]))
 
 
 class Frame:
@@ -403,7 +433,7 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
     initial = int(a[0, 4])                      # pieces before any break: spheres left without bonds
     a = a[a[:, 0] >= 0.0]                       # the travelling wave (tau >= 0)
     amax = max(float(a[:, 1].max()) if len(a) else 0.0, alpha)   # alpha.txt holds every 100th step
-    plateau = float(a[np.argmax(a[:, 1] >= 0.95 * amax), 0]) if amax > 0 and len(a) else 0.0
+    plateau = float(a[np.argmax(a[:, 1] >= 0.95 * amax), 0]) if amax > 0 and len(a) else None   # no damage
     L, k2 = (float(v) for v in re.findall(r"^wave: floe length L = (\S+) m, k2 = 2 pi/L = (\S+) 1/m", log, re.M)[-1])
     try:
         last = frames(run)[-1:]
@@ -431,7 +461,7 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
            "fragments_multi": int((atoms > 1).sum()),
            # the mean length of the fragment a particle is in, and the median over fragments of 2+ particles
            "fragment_length_per_atom": float((lengths * atoms).sum() / atoms.sum()),
-           "fragment_length_median_multi": float(np.median(lengths[atoms > 1])) if (atoms > 1).any() else 0.0,
+           "fragment_length_median_multi": float(np.median(lengths[atoms > 1])) if (atoms > 1).any() else None,
            "largest_fragment_atoms": int(atoms.max()), "largest_fragment_length": float(lengths.max()),
            "dt_over_dt_crit": max(ratio) if ratio else None,
            "dt_over_dt_closed": max(closed) if closed else None, "loop_s": sum(t for t, _ in loops), "wall_s": wall}

@@ -13,7 +13,7 @@ and a result is trusted only if the run that wrote it finished:
     or truncated result.json), naming the cases; SIGTERM to run-wave stops its engine too;
   - two runs into one folder: the second stops at once, naming the folder;
   - two processes that need one floe: it is made once, and both use it.
-Runs on tiny floes (Case 2-1/2-7, spheres of 0.3-0.5 m) in about 20 s.
+Runs on the coarse Case 2-1/2-7 floe (the coarse table's packing) to tau = 0.5, in about 40 s.
 ICE_SCRIPTS=DIR runs the checks against the scripts in DIR (e.g. an older checkout's
 scripts/); --keep-going reports every failing check instead of stopping at the first."""
 import atexit
@@ -32,8 +32,6 @@ EXE = lmp.binary()
 W = os.path.join(lmp.ROOT, "out", "test_script_errors")
 KEEP_GOING = "--keep-going" in sys.argv
 FAILED = []
-SEED = 913                                            # a floe of this test's own
-DIAM = "0.4"                                          # spheres of 0.3-0.5 m: 446 on Case 2-1's floe
 sessions = []                                         # process groups this test started
 
 
@@ -128,8 +126,6 @@ if os.path.ismount(os.path.join(W, "full")):   # left by a run that was killed
     subprocess.run(["umount", os.path.join(W, "full")])
 shutil.rmtree(W, ignore_errors=True)
 os.makedirs(W)
-for f in glob.glob(os.path.join(SROOT, "out", "wave", "floe_k0.09_d%s_s%d.data" % (DIAM, SEED))):
-    os.remove(f)
 F = {k: os.path.join(W, k) for k in ("empty.txt", "garbage.txt", "short.txt", "trunc.txt", "nan.txt", "ss.txt",
                                       "afile", "adir", "nothing", "run_none", "run_garbage", "run_nosxx", "run_badpvd", "run_nopart",
                                       "root_bad")}
@@ -307,11 +303,11 @@ t_race = time.time() - t0
 t0 = time.time()
 R = os.path.join(W, "table")
 RUN = {c: os.path.join(R, "case%s_coarse" % c) for c in ("2-1", "2-7", "1-1", "2-2")}
-RW = ["--diameter", DIAM, "--seed", SEED, "--exe", EXE, "--quiet"]
+RW = ["--coarse", "--exe", EXE, "--quiet"]   # runs the coarse table takes (its packing of seed 1, as the table's)
 for c in ("2-7", "2-1"):
     rc, out = script("run-wave", c, "--tau-end", 0.5, "--out", RUN[c], *RW)
     check(rc == 0 and os.path.exists(os.path.join(RUN[c], "result.json")),
-          "run-wave %s (tiny floe, tau 0.5) finishes with a result.json" % c + ("" if rc == 0 else ":\n" + out[-1500:]))
+          "run-wave %s (coarse floe, tau 0.5) finishes with a result.json" % c + ("" if rc == 0 else ":\n" + out[-1500:]))
 rerun = start("run-wave", "2-1", "--tau-end", 20, "--out", RUN["2-1"], *RW)
 alpha = os.path.join(RUN["2-1"], "alpha.txt")
 going = wait_for(lambda: engines(RUN["2-1"]) and os.path.exists(alpha) and os.path.getsize(alpha) > 200, 30)
@@ -397,7 +393,7 @@ else:
             ("make-packing", ["--width", 1, "--height", 1, "-o", "FULL/p.data"], "FULL/p.data"),
             ("calibration-report", [F["ss.txt"], "--plot", "FULL/c.png"], "FULL/c.png"),
             ("render-wave", [RUN["2-7"], "--tau", "last", "--out", "FULL/r.png"], "FULL/r.png"),
-            ("plot-wave-table", ["--coarse", "--root", R, "--out", "FULL/plots"], "FULL/plots/fig6.png")):
+            ("plot-wave-table", ["--coarse", "--tau-end", 0.5, "--root", R, "--out", "FULL/plots"], "FULL/plots/fig6.png")):
         args = [a.replace("FULL", FULL) if isinstance(a, str) else a for a in args]
         rc, out = script(name, *args)
         files = sorted(os.listdir(FULL)) + sorted(os.listdir(os.path.join(FULL, "plots"))

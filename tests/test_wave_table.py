@@ -11,8 +11,9 @@
   - --seeds 2 runs only Case 2-1's second packing (the first is there) and tables the mean, the
     sample SD and the 90 % interval of the mean of the two runs' own result.json values; the
     statistics of 1, 2, 3, 4, 5 are mean 3, SD sqrt(2.5) and 3 +- t(0.95, 4) sqrt(2.5)/sqrt(5)
-    with t(0.95, 4) = 2.131847 (a t table); a run without breaks leaves l out, counted;
-    plot-wave-table --seeds 2 draws error bars."""
+    with t(0.95, 4) = 2.131847 (a t table); a run without breaks leaves l out, counted; one value
+    has a mean and no SD or interval; plot-wave-table --seeds 2 draws error bars, and leaves out
+    (naming it) a run whose result is of another packing than its folder's."""
 import json
 import math
 import os
@@ -58,7 +59,7 @@ lmp.check(abs(a["l_seed"] - 10 * L / a["bonds_broken"]) < 1e-6 * a["l_seed"],
           "case 2-1: l = 10 L/N_broken = %.3f m" % a["l_seed"])
 again, second = table()
 lmp.check("0 of 2 runs to run" in again and second == first, "run again: nothing to run, the same table")
-p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "plot-wave-table"), "--coarse", "--root", ROOT],
+p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "plot-wave-table"), "--coarse", "--tau-end", "0.5", "--root", ROOT],
                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 figs = [f for f in ("fig6.png", "fig7.png", "fig8a.png", "fig8b.png")
         if os.path.getsize(os.path.join(ROOT, "plots_coarse", f)) > 10000] if p.returncode == 0 else []
@@ -80,14 +81,29 @@ lmp.check(p.returncode == 0 and "1 of 2 runs to run" in p.stdout, "--seeds 2: on
 two = [json.load(open(os.path.join(ROOT, d, "result.json"))) for d in ("case2-1_coarse", "case2-1_coarse_s2")]
 row = [l.split() for l in open(os.path.join(ROOT, "table_coarse_seeds1-2.txt")) if l.startswith("2-1 ")][0]
 v = [r["alpha_max"] for r in two]
-lmp.check(two[1]["seed"] == 2 and v[0] != v[1] and row[4] == "2" and
-          abs(float(row[5]) - np.mean(v)) < 1e-4 * np.mean(v) and
-          abs(float(row[6]) - abs(v[0] - v[1]) / math.sqrt(2)) < 1e-4 * np.mean(v),
-          "table over 2 packings: alpha_max %s +- %s = mean and SD of the runs' %.4f, %.4f"
-          % (row[5], row[6], v[0], v[1]))
-p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "plot-wave-table"), "--coarse", "--root", ROOT,
+lmp.check(two[1]["seed"] == 2 and v[0] != v[1] and row[4] == "2" and row[5] == "2" and
+          abs(float(row[6]) - np.mean(v)) < 1e-4 * np.mean(v) and
+          abs(float(row[7]) - abs(v[0] - v[1]) / math.sqrt(2)) < 1e-4 * np.mean(v),
+          "table over 2 packings (l over both): alpha_max %s +- %s = mean and SD of the runs' %.4f, %.4f"
+          % (row[6], row[7], v[0], v[1]))
+p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "plot-wave-table"), "--coarse", "--tau-end", "0.5", "--root", ROOT,
                     "--seeds", "2", "--out", os.path.join(ROOT, "plots_seeds")], stdout=subprocess.PIPE,
                    stderr=subprocess.STDOUT, text=True)
 lmp.check(p.returncode == 0 and "| 2-1 | 3.14 | 6 | 0.48 | 2 |" in p.stdout and "case 2-7 seed 2" in p.stdout,
           "plot-wave-table --seeds 2: the table with 2 packings of 2-1, 2-7's missing second packing named"
+          + ("" if p.returncode == 0 else ":\n" + p.stdout[-1500:]))
+
+one = wavecases.ensemble([{"alpha_max": 0.1}], keys=("alpha_max",))["alpha_max"]
+lmp.check(one["mean"] == 0.1 and one["sd"] is None and one["ci90"] is None,
+          "one packing: its mean, and neither an SD nor an interval")
+second = os.path.join(ROOT, "case2-1_coarse_s2", "result.json")
+r = json.load(open(second))
+r["seed"] = 3   # as if run-wave --seed 3 had been run into the folder of seed 2
+with open(second, "w") as f:
+    json.dump(r, f)
+p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "plot-wave-table"), "--coarse", "--tau-end", "0.5", "--root", ROOT,
+                    "--seeds", "2", "--out", os.path.join(ROOT, "plots_seeds")], stdout=subprocess.PIPE,
+                   stderr=subprocess.STDOUT, text=True)
+lmp.check(p.returncode == 0 and "its seed is 3, not 2" in p.stdout and "| 2-1 | 3.14 | 6 | 0.48 | 1 |" in p.stdout,
+          "a result of packing 3 in the folder of packing 2 is named and left out"
           + ("" if p.returncode == 0 else ":\n" + p.stdout[-1500:]))
