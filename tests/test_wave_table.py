@@ -32,6 +32,13 @@ CMD = ["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "run-table"), "--co
        "--tau-end", "0.5", "--jobs", "2", "--root", ROOT]
 
 
+def plot(*extra):
+    """scripts/plot-wave-table on the test's runs (their tau_end 0.5)."""
+    return subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "plot-wave-table"), "--coarse",
+                           "--tau-end", "0.5", "--root", ROOT] + list(extra), stdout=subprocess.PIPE,
+                          stderr=subprocess.STDOUT, text=True)
+
+
 def table():
     p = subprocess.run(CMD, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=lmp.ROOT)
     if p.returncode != 0:
@@ -59,8 +66,7 @@ lmp.check(abs(a["l_seed"] - 10 * L / a["bonds_broken"]) < 1e-6 * a["l_seed"],
           "case 2-1: l = 10 L/N_broken = %.3f m" % a["l_seed"])
 again, second = table()
 lmp.check("0 of 2 runs to run" in again and second == first, "run again: nothing to run, the same table")
-p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "plot-wave-table"), "--coarse", "--tau-end", "0.5", "--root", ROOT],
-                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
+p = plot()
 figs = [f for f in ("fig6.png", "fig7.png", "fig8a.png", "fig8b.png")
         if os.path.getsize(os.path.join(ROOT, "plots_coarse", f)) > 10000] if p.returncode == 0 else []
 lmp.check(len(figs) == 4 and "| 2-1 |" in p.stdout, "plot-wave-table: Figs. 6, 7, 8a, 8b and the Markdown table")
@@ -86,9 +92,7 @@ lmp.check(two[1]["seed"] == 2 and v[0] != v[1] and row[4] == "2" and row[5] == "
           abs(float(row[7]) - abs(v[0] - v[1]) / math.sqrt(2)) < 1e-4 * np.mean(v),
           "table over 2 packings (l over both): alpha_max %s +- %s = mean and SD of the runs' %.4f, %.4f"
           % (row[6], row[7], v[0], v[1]))
-p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "plot-wave-table"), "--coarse", "--tau-end", "0.5", "--root", ROOT,
-                    "--seeds", "2", "--out", os.path.join(ROOT, "plots_seeds")], stdout=subprocess.PIPE,
-                   stderr=subprocess.STDOUT, text=True)
+p = plot("--seeds", "2", "--out", os.path.join(ROOT, "plots_seeds"))
 lmp.check(p.returncode == 0 and "| 2-1 | 3.14 | 6 | 0.48 | 2 |" in p.stdout and "case 2-7 seed 2" in p.stdout,
           "plot-wave-table --seeds 2: the table with 2 packings of 2-1, 2-7's missing second packing named"
           + ("" if p.returncode == 0 else ":\n" + p.stdout[-1500:]))
@@ -101,9 +105,7 @@ r = json.load(open(second))
 r["seed"] = 3   # as if run-wave --seed 3 had been run into the folder of seed 2
 with open(second, "w") as f:
     json.dump(r, f)
-p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "plot-wave-table"), "--coarse", "--tau-end", "0.5", "--root", ROOT,
-                    "--seeds", "2", "--out", os.path.join(ROOT, "plots_seeds")], stdout=subprocess.PIPE,
-                   stderr=subprocess.STDOUT, text=True)
+p = plot("--seeds", "2", "--out", os.path.join(ROOT, "plots_seeds"))
 lmp.check(p.returncode == 0 and "its seed is 3, not 2" in p.stdout and "| 2-1 | 3.14 | 6 | 0.48 | 1 |" in p.stdout,
           "a result of packing 3 in the folder of packing 2 is named and left out"
           + ("" if p.returncode == 0 else ":\n" + p.stdout[-1500:]))
