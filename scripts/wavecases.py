@@ -543,18 +543,19 @@ def data_spheres(path):
     return length, np.array([[float(w[0]), float(w[2]), float(w[3]), float(w[5]), float(w[6])] for w in rows if len(w) >= 7])
 
 
-def bending(run, data, A2, omega, dt, E=6e9, phi=0.82, slices=32, depth=None):
+def bending(run, data, A2, omega, dt, E=6e9, slices=32, layers=1):
     """Elastic bending of a floe under fix wave/ice, frame by frame, against Euler-Bernoulli
     (sigma_xx = E_eff eta A2 k2^2 cos(k2 x - omega t), eta the depth below the mid-plane):
     the bending moment per unit width M(x) = sum(sigma_i V_i eta_i) per slice (a layer: V_i =
-    pi r^2 / phi per unit layer thickness; a 3D slab of the given depth in z: V_i = 4/3 pi r^3 /
-    phi / depth; both as the deck's sigma_xx uses them, phi 0.82 or 0.62) fitted by a cos + b sin
-    of the travelling phase. Returns per frame: tau, the variance the fit explains, its phase
+    pi r^2 / 0.82 per unit layer thickness; a 3D slab (layers > 1) as deep in z as data's box:
+    V_i = 4/3 pi r^3 / 0.62 / depth; both as wave.in's sigma_xx (v_pvol) uses them) fitted by a
+    cos + b sin of the travelling phase. Returns per frame: tau, the variance the fit explains, its phase
     offset [rad], the flexural modulus |M| / (A2 k2^2 h^3/12) with h = 1 m, and the modulus of
     the interior particles (|eta| < 0.25 m) from their own stresses."""
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
     length, atoms = data_spheres(data)
+    depth = box_lengths(data)[2]
     k2 = 2 * math.pi / length
     eta0 = dict(zip(atoms[:, 0].astype(int), atoms[:, 2] - atoms[:, 2].mean()))
     series = frames(run)
@@ -568,7 +569,7 @@ def bending(run, data, A2, omega, dt, E=6e9, phi=0.82, slices=32, depth=None):
         eta = np.array([eta0[i] for i in vtk_to_numpy(pd.GetArray("id")).astype(int)])
         s = vtk_to_numpy(pd.GetArray("sxx_E")) * E
         radius = vtk_to_numpy(pd.GetArray("radius"))
-        volume = np.pi * radius ** 2 / phi if depth is None else 4.0 / 3.0 * np.pi * radius ** 3 / phi / depth
+        volume = np.pi * radius ** 2 / 0.82 if layers == 1 else 4.0 / 3.0 * np.pi * radius ** 3 / 0.62 / depth
         t = (f.step - series[0].step) * dt
         edges = np.linspace(0.0, length, slices + 1)
         where = np.minimum(np.digitize(x % length, edges) - 1, slices - 1)
