@@ -9,7 +9,9 @@ nu = 0.3, sigma_t = 2.7 MPa, sigma_c = 9.7 MPa), tolerance 5 %:
     k^s = shear_ratio k^n, sigma_max = strength E, tau_max = tau_ratio sigma_max);
   - run again, it takes every test from its cache (no engine run) and writes the same file;
   - a 3D slab (--layers 2): one round runs the deck's -var dim 3 and writes a file whose header
-    names the slab and -var dim 3; the slab's folder with a layer's recipe stops with a message."""
+    names the slab and -var dim 3; the slab's folder with a layer's recipe stops with a message;
+  - an ensemble (--seeds 2, --jobs 2): the header's mean and SD of E and sigma_t are those of the
+    two packings tested apart with the file it wrote."""
 import importlib.machinery
 import os
 import re
@@ -86,3 +88,30 @@ p4 = subprocess.run(slab_cmd[:slab_cmd.index("--layers")] + slab_cmd[slab_cmd.in
                     stderr=subprocess.STDOUT, text=True, cwd=lmp.ROOT)
 lmp.check(p4.returncode != 0 and "holds a specimen of another recipe" in p4.stdout,
           "the slab's folder with a layer's recipe stops: " + p4.stdout.strip()[-200:])
+
+# an ensemble (--seeds 2: the packings of seeds 3 and 4, one round at the seed's parameters, tests
+# side by side): the header states the two packings' mean and sample SD, which the same file
+# gives again when each packing is tested by itself
+ENS = os.path.join(lmp.ROOT, "out", "test_calibrate_seeds")
+shutil.rmtree(ENS, ignore_errors=True)
+ENS_MAT = os.path.join(ENS, "ens.in")
+p5 = subprocess.run(CMD[:2] + ["ens", "--width", "1", "--height", "2", "--seed", "3", "--seeds", "2", "--jobs", "2",
+                               "--rounds", "1", "--out", ENS, "--material", ENS_MAT],
+                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=lmp.ROOT)
+ens_text = open(ENS_MAT).read() if os.path.exists(ENS_MAT) else ""
+got = re.search(r"achieved \(the mean \+- sample SD over the 2 packings\): E = (\S+) \+- (\S+) Pa, nu = \S+ \+- \S+, "
+                r"sigma_t = (\S+) \+- (\S+) Pa", ens_text)
+lmp.check(p5.returncode == 1 and got is not None and "seeds 3-4 (scripts/make-packing)" in ens_text,
+          "--seeds 2: one round, the header with the mean +- SD over seeds 3-4:\n" + p5.stdout[-600:])
+each = []
+for spec in ("specimen.data", "specimen_s4.data"):
+    run = os.path.join(ENS, "check_" + spec.split(".")[0])
+    lmp.run("input/calibration/uniaxial.in", {"mode": "tension", "sides": "servo", "material": ENS_MAT, "specimen":
+                                              os.path.join(ENS, spec), "out": run, "strain_end": 3 * 2.7e6 / 6e9,
+                                              "dt": float(re.search(r"^# use: .* -var dt (\S+)", ens_text, re.M).group(1))})
+    r = report.analyse(os.path.join(run, "stress_strain.txt"))
+    each.append((r["E_eff"], r["peak"]))
+e_, s_ = np.array(each).T
+want = [e_.mean(), e_.std(ddof=1), s_.mean(), s_.std(ddof=1)]
+lmp.check(e_[0] != e_[1] and np.allclose([float(v) for v in got.groups()], want, rtol=[1e-3, 1e-2, 1e-3, 1e-2], atol=0),
+          "the header's E %s +- %s Pa, sigma_t %s +- %s Pa: the two packings' mean and SD, tested apart" % got.groups())

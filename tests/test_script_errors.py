@@ -158,6 +158,8 @@ open(os.path.join(F["run_garbage"], "run_00000000_particles.vtp"), "w").write("<
 open(os.path.join(F["run_badpvd"], "run.pvd"), "w").write("<VTKFile type=\"Collection\"><Collection>")
 open(os.path.join(F["run_nopart"], "run.pvd"), "w").write(PVD % ENTRY % (0, "particles", "particles"))
 open(os.path.join(F["root_bad"], "case2-1_coarse", "result.json"), "w").write('{"case": "2-1", "alpha')
+MAT = {k: os.path.join(lmp.ROOT, "input", "materials", f) for k, f in
+       (("slab", "seed_ice_D0.1_slab5.in"), ("layer", "seed_ice_D0.1.in"))}
 EXEC_NOT = F["ss.txt"]                                 # a file, not executable
 MP = ["--width", 1, "--height", 1, "-o", os.path.join(W, "p.data")]
 RT = ["--coarse", "--cases", "2-1", "--root", os.path.join(W, "rt")]   # short, should nonsense be accepted
@@ -248,6 +250,14 @@ CASES = [
      "argument --out: '%s' is a file" % F["afile"]),
     ("plot-wave-table", ["--coarse", "--root", F["root_bad"]], 2, "case 2-1: %s/case2-1_coarse/result.json is "
                                                                   "unreadable" % F["root_bad"]),
+    ("toughness", [F["ss.txt"]], 2, "argument MATERIAL: %s: no '# packing: ... (mean D = X m)' of a quasi-2D layer"
+     % F["ss.txt"]),
+    ("toughness", [MAT["slab"]], 2, "argument MATERIAL: %s: no '# packing: ... (mean D = X m)' of a quasi-2D layer"
+     % MAT["slab"]),
+    ("toughness", ["--notch", 2.1], 2, "argument --notch: 2.1 m is longer than 0.8 of the width 2.5 m"),
+    ("toughness", ["--notch", 0], 2, "argument --notch: must be a number > 0, got '0'"),
+    ("toughness", [MAT["layer"], MAT["layer"]], 2,
+     "argument MATERIAL: two files of the same mean diameter"),
     ("recalibrate-strength", ["--target", 0], 2, "argument --target: must be a number > 0, got '0'"),
     ("recalibrate-strength", ["--target", 2.7e6, "--specimen", F["nothing"]], 2,
      "argument --specimen: no such file '%s'" % F["nothing"]),
