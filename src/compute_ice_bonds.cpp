@@ -19,6 +19,7 @@ using namespace LAMMPS_NS;
 ComputeIceBonds::ComputeIceBonds(LAMMPS *lmp, int &iarg, int narg, char **arg) :
   Compute(lmp, iarg, narg, arg), bond(NULL)
 {
+  invoked_flag = 0;   // unset by the engine's Compute (see compute ice/bond/local)
   if (narg != iarg) error->all(FLERR, "Illegal compute ice/bonds command: it takes no arguments");
   vector_flag = 1;
   size_vector = 8;
@@ -39,6 +40,7 @@ void ComputeIceBonds::init()
 
 void ComputeIceBonds::compute_vector()
 {
+  if (!bond) init();   // as compute ice/bond/local: never called uninitialized through a null bond style
   invoked_vector = update->ntimestep;
   bigint local = 0, intact = 0;
   for (int i = 0; i < atom->nlocal; i++) local += atom->num_bond[i];
