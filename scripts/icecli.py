@@ -14,6 +14,7 @@ locked even if the script is killed before the engine.
 
 A module, not a command: `import icecli as ic` from a script in scripts/."""
 import argparse
+import concurrent.futures
 import contextlib
 import fcntl
 import math
@@ -22,6 +23,7 @@ import signal
 import subprocess
 import sys
 import tempfile
+import threading
 
 _UMASK = os.umask(0)
 os.umask(_UMASK)
@@ -308,6 +310,43 @@ def stop(p, grace=10.0):
         except subprocess.TimeoutExpired:
             p.kill()
             p.wait()
+
+
+_children, _children_lock = set(), threading.Lock()
+
+
+def run_child(cmd, **kw):
+    """subprocess.run(cmd) with stdout and stderr as one text, as a child that parallel() stops
+    when the script is interrupted (the engine of a thread of the pool)."""
+    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace", **kw)
+    with _children_lock:
+        _children.add(p)
+    try:
+        out, _ = p.communicate()
+    finally:
+        with _children_lock:
+            _children.discard(p)
+    return subprocess.CompletedProcess(cmd, p.returncode, out)
+
+
+def parallel(calls, jobs):
+    """The results of calls (functions of no argument) run on `jobs` threads, in order. A failure
+    or an interruption (Ctrl-C, SIGTERM) cancels the calls not started and stops the children
+    (run_child) of those running before it goes on, so nothing keeps running behind the script."""
+    pool = concurrent.futures.ThreadPoolExecutor(jobs)
+    futures = [pool.submit(c) for c in calls]
+    try:
+        return [f.result() for f in futures]
+    except BaseException:
+        for f in futures:
+            f.cancel()
+        with _children_lock:
+            running = list(_children)
+        for p in running:
+            stop(p)
+        raise
+    finally:
+        pool.shutdown(wait=True)
 
 
 def main(fn):

@@ -10,7 +10,8 @@ and a result is trusted only if the run that wrote it finished:
     no file; run-wave writes no result; run-table stops likewise if its table is a folder;
   - a killed rerun: run-wave killed mid-run (the whole process group, SIGKILL) leaves no
     result.json beside its outputs, and run-table --collect does not table it (nor a corrupt
-    or truncated result.json), naming the cases; SIGTERM to run-wave stops its engine too;
+    or truncated result.json), naming the cases; SIGTERM to run-wave stops its engine too, and
+    to toughness --jobs 2 its two engines, starting none of its queued tests;
   - two runs into one folder: the second stops at once, naming the folder;
   - two processes that need one floe: it is made once, and both use it.
 Runs on the coarse Case 2-1/2-7 floe (the coarse table's packing) to tau = 0.5, in about 40 s.
@@ -380,6 +381,23 @@ check(going and term.returncode == 130 and one_line(out, "run-wave: interrupted"
       "SIGTERM to run-wave stops its engine too: exit 130, 'interrupted', no result"
       + ("" if term.returncode == 130 and gone else "\n  got exit %s, engine %s:\n%s"
          % (term.returncode, "gone" if gone else "still running", out[-1500:])))
+# toughness --jobs 2: its tests run in a pool's threads; SIGTERM stops the two running and starts
+# none of those queued
+TOUGH = os.path.join(W, "toughness")
+term = start("toughness", MAT["layer"], "--seeds", 2, "--jobs", 2, "--out", TOUGH)
+mine = lambda: [d for d in (os.path.join(TOUGH, "2.5x5_D0.1_s%d_%s" % (s, k)) for s in (1, 2)
+                            for k in ("intact", "notch1")) if engines(d)]
+going = wait_for(lambda: len(mine()) == 2, 60)
+term.send_signal(signal.SIGTERM)
+try:
+    out = term.communicate(timeout=20)[0]
+except subprocess.TimeoutExpired:
+    out = "(still running after 20 s)"
+gone = wait_for(lambda: not mine(), 5) and not wait_for(lambda: mine(), 3)
+check(going and term.returncode == 130 and one_line(out, "toughness: interrupted") and gone,
+      "SIGTERM to toughness --jobs 2 stops both running engines and starts none of the queued tests"
+      + ("" if term.returncode == 130 and gone else "\n  got exit %s, engines %s:\n%s"
+         % (term.returncode, mine(), out[-1500:])))
 t_runs = time.time() - t0
 
 # ---- a full disk ---------------------------------------------------------------------------------
