@@ -9,6 +9,7 @@ made under a lock of their own, so two runs that need the same floe make it once
 
 A module, not a command: `import wavecases` from a script in scripts/."""
 import argparse
+import hashlib
 import json
 import math
 import os
@@ -175,11 +176,15 @@ def ensemble(results, keys=ENSEMBLE_KEYS):
 
 def result_mismatch(r, expect):
     """Why a result (result.json) is not of the runs expected (a dict of the result's keys: material,
-    tau_end, transmission, forcing, seed, layers, size), or None if it is: a table or a plot
-    takes only runs of its own parameters (a folder may hold a run made by hand with others)."""
+    material_digest, tau_end, transmission, forcing, seed, layers, size), or None if it is: a table
+    or a plot takes only runs of its own parameters (a folder may hold a run made by hand with
+    others), and of the material file as it is now (a file calibrated anew keeps its name)."""
     defaults = {"material": "input/common/seed_ice.in", "forcing": "imposed", "seed": 1, "layers": 1}
     for key, want in expect.items():
         have = r.get(key, defaults.get(key))
+        if key == "material_digest" and have != want:
+            return ("it was made with another version of %s" % r.get("material", defaults["material"]) if have else
+                    "it does not record which version of its material file made it (written before results did)")
         if have != want:
             return "its %s is %s, not %s" % (key.replace("_", "-"), have, want)
     return None
@@ -191,6 +196,14 @@ def material_root(material):
     if not material or os.path.abspath(material) == os.path.join(ROOT, "input", "common", "seed_ice.in"):
         return os.path.join(ROOT, "out", "wave")
     return os.path.join(ROOT, "out", "wave", "material_" + os.path.splitext(os.path.basename(material))[0])
+
+
+def material_digest(material):
+    """The material file's content as the results record it: the first 16 hex digits of its SHA-256
+    (input/common/seed_ice.in's for the seed's own, None)."""
+    path = material or os.path.join(ROOT, "input", "common", "seed_ice.in")
+    with open(path, "rb") as f:
+        return hashlib.sha256(f.read()).hexdigest()[:16]
 
 
 def material_name(material):

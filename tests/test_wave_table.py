@@ -13,7 +13,8 @@
     statistics of 1, 2, 3, 4, 5 are mean 3, SD sqrt(2.5) and 3 +- t(0.95, 4) sqrt(2.5)/sqrt(5)
     with t(0.95, 4) = 2.131847 (a t table); a run without breaks leaves l out, counted; one value
     has a mean and no SD or interval; plot-wave-table --seeds 2 draws error bars, and leaves out
-    (naming it) a run whose result is of another packing than its folder's."""
+    (naming it) a run whose result is of another packing than its folder's, of another version
+    of its material file (its content's digest), or of no recorded version."""
 import json
 import math
 import os
@@ -109,3 +110,17 @@ p = plot("--seeds", "2", "--out", os.path.join(ROOT, "plots_seeds"))
 lmp.check(p.returncode == 0 and "its seed is 3, not 2" in p.stdout and "| 2-1 | 3.14 | 6 | 0.48 | 1 |" in p.stdout,
           "a result of packing 3 in the folder of packing 2 is named and left out"
           + ("" if p.returncode == 0 else ":\n" + p.stdout[-1500:]))
+r["seed"] = 2
+for digest, said in (("0" * 16, "it was made with another version of input/common/seed_ice.in"),
+                     (None, "it does not record which version of its material file made it")):
+    if digest:
+        r["material_digest"] = digest   # as if the material file had changed (calibrated anew) since the run
+    else:
+        del r["material_digest"]        # as a result written before results recorded it
+    with open(second, "w") as f:
+        json.dump(r, f)
+    p = plot("--seeds", "2", "--out", os.path.join(ROOT, "plots_seeds"))
+    lmp.check(p.returncode == 0 and said in p.stdout and "| 2-1 | 3.14 | 6 | 0.48 | 1 |" in p.stdout,
+              "a result of %s is named and left out" % ("another version of the material file" if digest else
+                                                         "no recorded material version")
+              + ("" if p.returncode == 0 else ":\n" + p.stdout[-1500:]))
