@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""The free floe's static bending (input/wave/free_bending.in through scripts/free-wave-check's
+static_bending) on the 10.5 m floe of k = 0.6 1/m (the seed's spheres, seed 1, the seed's
+parameters, no friction):
+  - the floe has spheres without a bond (2 of 1,071): they are not the bonded piece the loads act
+    on, so the answer settles (its responses change by under 1e-5 over the run's last quarter;
+    loading every sphere, the deck of cd74053 crept by the loose spheres' drift);
+  - the compliance is symmetric (Maxwell-Betti: the response on sin k x to the cos load equals
+    the response on cos k x to the sin load) within 1 % of the cross-compliance, and the two
+    eigen-rigidities are positive;
+  - the imposed bending test of fix wave/ice (scripts/bending's deck, every sphere's v_y held on
+    the plate's travelling shape) constrains the floe and so bounds its rigidity from above (the
+    principle of minimum potential energy): E_imposed >= the mean of the two static rigidities,
+    and the static rigidities lie within a factor 3 below it (a floe that is not a plate at all,
+    or a load that misses the piece, would fall out of it);
+  - a smaller load (1 Pa instead of 10) gives the same compliance within 1e-3 (linear)."""
+import importlib.machinery
+import math
+import os
+import shutil
+import sys
+import numpy as np
+import lmp
+
+sys.path.insert(0, os.path.join(lmp.ROOT, "scripts"))
+os.environ.setdefault("OMPI_ALLOW_RUN_AS_ROOT", "1")
+fwc = importlib.machinery.SourceFileLoader("free_wave_check",
+                                           os.path.join(lmp.ROOT, "scripts", "free-wave-check")).load_module()
+wc = fwc.wc
+wc.EXE = lmp.binary()
+OUT = os.path.join(lmp.ROOT, "out", "test_free_bending")
+shutil.rmtree(OUT, ignore_errors=True)
+os.makedirs(OUT)
+K = 0.6
+floe = lmp.make_packing(os.path.join(OUT, "floe.data"), 2 * math.pi / K, 1.0, 1)
+D, dt = 0.1, 1.24e-5
+length, atoms = wc.data_spheres(floe)
+m = (atoms[:, 4] * math.pi / 6 * atoms[:, 3] ** 3).sum() / (length * D)
+omega = math.sqrt(1.5e9 / 12 * K ** 4 / m)    # a rigidity near the floe's: sets the damping and the run's length
+
+st = fwc.static_bending(floe, os.path.join(OUT, "static"), D, dt, None, K, omega)
+lmp.check(st["piece"] < st["spheres"] and st["settled"] < 1e-5,
+          "the bonded piece (%d of %d spheres) is loaded and settles: its responses move by %.1e over the last "
+          "quarter" % (st["piece"], st["spheres"], st["settled"]))
+E = sorted(s["E_static"] for s in st["shapes"])
+lmp.check(st["asymmetry"] < 0.01 and E[0] > 0,
+          "Maxwell-Betti: compliance asymmetry %.1e; static rigidities %.3f and %.3f GPa" % (st["asymmetry"],
+                                                                                           E[0] / 1e9, E[1] / 1e9))
+omega_b = 10.0 * K / 0.3
+run = fwc.engine(floe, os.path.join(OUT, "imposed"), D, dt, None, {"omega": repr(omega_b), "ramp": "0.1",
+                                                                   "tau_end": "0.5"})
+E_imposed = float(np.mean([f["E_bend"] for f in wc.bending(run, floe, fwc.A, omega_b, dt, E=fwc.E_PLATE)]))
+lmp.check(E_imposed >= 0.5 * (E[0] + E[1]) and E[0] > E_imposed / 3,
+          "the imposed test's %.3f GPa bounds the static rigidities' mean %.3f GPa from above, within 3x"
+          % (E_imposed / 1e9, 0.5 * (E[0] + E[1]) / 1e9))
+small = fwc.static_bending(floe, os.path.join(OUT, "static_1Pa"), D, dt, None, K, omega, p=1.0)
+rel = np.abs(np.array(small["compliance"]) - np.array(st["compliance"])).max() / np.abs(st["compliance"]).max()
+lmp.check(rel < 1e-3, "1 Pa against 10 Pa: the same compliance within %.1e (linear)" % rel)
