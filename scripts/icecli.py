@@ -313,13 +313,17 @@ def stop(p, grace=10.0):
 
 
 _children, _children_lock = set(), threading.Lock()
+_stopping = threading.Event()
 
 
 def run_child(cmd, **kw):
     """subprocess.run(cmd) with stdout and stderr as one text, as a child that parallel() stops
-    when the script is interrupted (the engine of a thread of the pool)."""
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace", **kw)
+    when the script is interrupted (the engine of a thread of the pool); once parallel() is
+    stopping, a child that starts is stopped at once."""
     with _children_lock:
+        if _stopping.is_set():
+            raise KeyboardInterrupt
+        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace", **kw)
         _children.add(p)
     try:
         out, _ = p.communicate()
@@ -330,18 +334,28 @@ def run_child(cmd, **kw):
 
 
 def parallel(calls, jobs):
-    """The results of calls (functions of no argument) run on `jobs` threads, in order. A failure
-    or an interruption (Ctrl-C, SIGTERM) cancels the calls not started and stops the children
-    (run_child) of those running before it goes on, so nothing keeps running behind the script."""
+    """The results of calls (functions of no argument) run on `jobs` threads, in order. The first
+    failure or an interruption (Ctrl-C, SIGTERM) cancels the calls not started and stops the
+    children (run_child) of those running, all of them at once, before it goes on, so nothing
+    keeps running behind the script."""
     pool = concurrent.futures.ThreadPoolExecutor(jobs)
-    futures = [pool.submit(c) for c in calls]
+    futures = []
     try:
+        futures = [pool.submit(c) for c in calls]
+        done, _ = concurrent.futures.wait(futures, return_when=concurrent.futures.FIRST_EXCEPTION)
+        for f in futures:
+            if f in done and f.exception() is not None:
+                raise f.exception()
         return [f.result() for f in futures]
     except BaseException:
+        with _children_lock:
+            _stopping.set()
+            running = list(_children)
         for f in futures:
             f.cancel()
-        with _children_lock:
-            running = list(_children)
+        for p in running:
+            if p.poll() is None:
+                p.terminate()
         for p in running:
             stop(p)
         raise

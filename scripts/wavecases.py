@@ -198,12 +198,23 @@ def material_root(material):
     return os.path.join(ROOT, "out", "wave", "material_" + os.path.splitext(os.path.basename(material))[0])
 
 
+def file_digest(*paths):
+    """The first 16 hex digits of the SHA-256 of the files' contents, one after the other."""
+    h = hashlib.sha256()
+    for path in paths:
+        with open(path, "rb") as f:
+            h.update(f.read())
+    return h.hexdigest()[:16]
+
+
 def material_digest(material):
-    """The material file's content as the results record it: the first 16 hex digits of its SHA-256
-    (input/common/seed_ice.in's for the seed's own, None)."""
-    path = material or os.path.join(ROOT, "input", "common", "seed_ice.in")
-    with open(path, "rb") as f:
-        return hashlib.sha256(f.read()).hexdigest()[:16]
+    """The material as the results record it: the digest of its file and of
+    input/common/seed_ice.in, which every material file includes (that alone for the seed's own,
+    None): a change of either makes other results."""
+    seed = os.path.join(ROOT, "input", "common", "seed_ice.in")
+    if not material or os.path.abspath(material) == seed:
+        return file_digest(seed)
+    return file_digest(material, seed)
 
 
 def material_name(material):

@@ -6,7 +6,7 @@ parameters, no friction):
     on, so the answer settles (its responses change by under 1e-5 over the run's last quarter;
     loading every sphere, the deck of cd74053 crept by the loose spheres' drift);
   - the compliance is symmetric (Maxwell-Betti: the response on sin k x to the cos load equals
-    the response on cos k x to the sin load) within 1 % of the cross-compliance, and the two
+    the response on cos k x to the sin load) within 1e-3 of sqrt(C_cc C_ss), and the two
     eigen-rigidities are positive;
   - the imposed bending test of fix wave/ice (scripts/bending's deck, every sphere's v_y held on
     the plate's travelling shape) constrains the floe and so bounds its rigidity from above (the
@@ -43,7 +43,7 @@ lmp.check(st["piece"] < st["spheres"] and st["settled"] < 1e-5,
           "the bonded piece (%d of %d spheres) is loaded and settles: its responses move by %.1e over the last "
           "quarter" % (st["piece"], st["spheres"], st["settled"]))
 E = sorted(s["E_static"] for s in st["shapes"])
-lmp.check(st["asymmetry"] < 0.01 and E[0] > 0,
+lmp.check(st["asymmetry"] < 1e-3 and E[0] > 0,
           "Maxwell-Betti: compliance asymmetry %.1e; static rigidities %.3f and %.3f GPa" % (st["asymmetry"],
                                                                                            E[0] / 1e9, E[1] / 1e9))
 omega_b = 10.0 * K / 0.3
