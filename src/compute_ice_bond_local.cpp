@@ -46,12 +46,6 @@ double pick(const IceBondValues &v, int c)
 ComputeIceBondLocal::ComputeIceBondLocal(LAMMPS *lmp, int &iarg, int narg, char **arg) :
   Compute(lmp, iarg, narg, arg), bond(NULL), nmax(0), vector(NULL), array(NULL)
 {
-  // the engine's Compute leaves these unset: a dump between runs (write_dump) tests invoked_flag
-  // before it calls compute_local, and would read garbage rows from a compute never invoked
-  invoked_flag = 0;
-  vector_local = NULL;
-  array_local = NULL;
-  size_local_rows = 0;
   if (iarg >= narg) error->all(FLERR, "Illegal compute ice/bond/local command: give one or more of "
                                "id1 id2 type length strain fn fs mb mt sigma tau");
   for (; iarg < narg; iarg++) {
@@ -82,7 +76,7 @@ void ComputeIceBondLocal::init()
 
 void ComputeIceBondLocal::compute_local()
 {
-  if (!bond) init();   // write_dump between runs invokes a compute defined after the last run uninitialized
+  if (!bond) init();   // write_dump between runs invokes a compute defined after the last run, not init()ed
   invoked_local = update->ntimestep;
   int **bondlist = neighbor->bondlist;
   const int nbondlist = neighbor->nbondlist;

@@ -20,7 +20,6 @@ using namespace LAMMPS_NS;
 ComputeIceContacts::ComputeIceContacts(LAMMPS *lmp, int &iarg, int narg, char **arg) :
   Compute(lmp, iarg, narg, arg)
 {
-  invoked_flag = 0;   // unset by the engine's Compute (see compute ice/bond/local)
   if (narg != iarg) error->all(FLERR, "Illegal compute ice/contacts command: it takes no arguments");
   vector_flag = 1;
   size_vector = 3;

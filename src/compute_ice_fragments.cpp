@@ -54,8 +54,6 @@ static int find_label(std::unordered_map<int, int> &up, int l)
 ComputeIceFragments::ComputeIceFragments(LAMMPS *lmp, int &iarg, int narg, char **arg) :
   Compute(lmp, iarg, narg, arg), nmax(0), label(NULL)
 {
-  invoked_flag = 0;   // unset by the engine's Compute: a dump between runs would skip compute_peratom
-  vector_atom = NULL;
   if (narg != iarg) error->all(FLERR, "Illegal compute ice/fragments command: it takes no arguments");
   peratom_flag = 1;
   size_peratom_cols = 0;
