@@ -302,6 +302,24 @@ def seed_dt(D, stiffness=1.0):
     return 1.24e-5 * D / 0.1 / math.sqrt(stiffness)
 
 
+def uniaxial_test(report, mode, material, specimen, out, D, dt, strain_end, np_=1, **variables):
+    """The seed's uniaxial test (input/calibration/uniaxial.in, -var sides servo: periodic sides at
+    zero lateral stress) of a material file on a specimen into out, with any further -var of the
+    deck (dim, notch); the summary of its stress_strain.txt (report: calibration_report()).
+    Raises RuntimeError, with the output's tail, if the engine fails."""
+    cmd, env = launcher(np_)
+    cmd += [EXE, "-in", "input/calibration/uniaxial.in", "-log", "none", "-var", "mode", mode, "-var", "sides",
+            "servo", "-var", "material", material, "-var", "specimen", specimen, "-var", "out", out,
+            "-var", "strain_end", repr(strain_end), "-var", "D", repr(D), "-var", "dt", repr(dt)]
+    for key, value in variables.items():
+        cmd += ["-var", key, str(value)]
+    p = ic.run_child(cmd, cwd=ROOT, env=env)
+    if p.returncode != 0:
+        raise RuntimeError("the %s test in %s failed (rc %d); see %s/log.liggghts:\n%s"
+                           % (mode, out, p.returncode, out, p.stdout[-1500:]))
+    return report.analyse(os.path.join(out, "stress_strain.txt"))
+
+
 def calibration_report():
     """scripts/calibration-report as a module (its analyse() of a stress_strain.txt)."""
     import importlib.machinery
