@@ -180,6 +180,9 @@ def result_mismatch(r, expect):
     or a plot takes only runs of its own parameters (a folder may hold a run made by hand with
     others), and of the material file as it is now (a file calibrated anew keeps its name)."""
     defaults = {"material": "input/common/seed_ice.in", "forcing": "imposed", "seed": 1, "layers": 1}
+    if r.get("forcing") == "free" and "water_carries" not in r:
+        return ("its water carried every sphere, the packing's rattlers too (a run before the deck left them dry, "
+                "docs/styles/fix_ice_water.md)")
     for key, want in expect.items():
         have = r.get(key, defaults.get(key))
         if key == "material_digest" and have != want:
@@ -512,6 +515,9 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
         w = ic.read_table(wave, 4, "rows 'tau a_cos a_sin wave_energy'")
         res.update({"forcing": "free", "wave_energy_start_J": float(w[0, 3]), "wave_energy_end_J": float(w[-1, 3]),
                     "wave_energy_kept": float(w[-1, 3] / w[0, 3]) if w[0, 3] else None})
+        carried = re.search(r"^wave: the water carries (\d+) of \d+ spheres", log, re.M)
+        if carried:   # the bonded spheres (the rattlers ride dry); a run without this line carried them all
+            res["water_carries"] = int(carried.group(1))
     else:
         res["forcing"] = "imposed"
     if energy:   # the deck's energy balance: E, the work W of the imposed motion, released by breaks,

@@ -1,9 +1,11 @@
 /* LIGGGHTS-ICE: create_ice_bonds (see create_ice_bonds.h).
 
-   create_ice_bonds group-ID btype tol
+   create_ice_bonds group-ID btype tol [bonded group-ID]
    bonds each pair i, j of the group whose gap d - (r_i + r_j) is at most tol * min(r_i, r_j).
    The bond is stored on the atom with the lower ID; its rest length is taken at the first step
-   (bond_style ice), so a new bond carries no load. */
+   (bond_style ice), so a new bond carries no load. `bonded ID` adds every atom that has such a
+   partner (a bond now, made or found) to group ID: the rest of the group are the packing's
+   rattlers, which no bond holds. */
 
 #include "create_ice_bonds.h"
 
@@ -58,7 +60,9 @@ void CreateIceBonds::check_reach(int groupbit, double tol)
 
 void CreateIceBonds::command(int narg, char **arg)
 {
-  if (narg != 3) error->all(FLERR, "Illegal create_ice_bonds command: expected 'create_ice_bonds group-ID btype tol'");
+  if (narg != 3 && !(narg == 5 && strcmp(arg[3], "bonded") == 0))
+    error->all(FLERR, "Illegal create_ice_bonds command: expected 'create_ice_bonds group-ID btype tol "
+               "[bonded group-ID]'");
   const int igroup = group->find(arg[0]);
   if (igroup < 0) {
     char str[256];
@@ -84,6 +88,13 @@ void CreateIceBonds::command(int narg, char **arg)
                "takes the whole bond list): use bond_style ice alone");
   if (!bond) error->all(FLERR, "Illegal create_ice_bonds command: define 'bond_style ice' first");
   if (!force->pair) error->all(FLERR, "Illegal create_ice_bonds command: define a pair style first");
+  int bondedbit = 0;   // keyword bonded: the group (made if new, as the group command makes one) of bonded atoms
+  if (narg == 5) {
+    if (strcmp(arg[4], "all") == 0) error->all(FLERR, "Illegal create_ice_bonds command: bonded group-ID cannot be 'all'");
+    char *empty[4] = {arg[4], (char *) "subtract", (char *) "all", (char *) "all"};
+    group->assign(4, empty);
+    bondedbit = group->bitmask[group->find(arg[4])];
+  }
 
   // an occasional full neighbor list, as delete_atoms overlap builds one
   const int irequest = neighbor->request((void *) this);
@@ -120,11 +131,13 @@ void CreateIceBonds::command(int narg, char **arg)
     const int *jlist = list->firstneigh[i];
     for (int jj = 0; jj < list->numneigh[i]; jj++) {
       const int j = jlist[jj] & NEIGHMASK;
-      if (!(mask[j] & groupbit) || tag[j] <= tag[i]) continue;   // store on the lower ID
+      if (!(mask[j] & groupbit) || (tag[j] <= tag[i] && !bondedbit)) continue;
       const double dx = x[i][0] - x[j][0], dy = x[i][1] - x[j][1], dz = x[i][2] - x[j][2];
       const double d = std::sqrt(dx * dx + dy * dy + dz * dz);
       const double rmin = radius[i] < radius[j] ? radius[i] : radius[j];
       if (d - radius[i] - radius[j] > tol * rmin) continue;
+      mask[i] |= bondedbit;   // the full list: every local atom sees each of its partners
+      if (tag[j] <= tag[i]) continue;   // store on the lower ID
       bool have = false;   // periodic images of one partner, or bonds from an earlier call
       for (int m = 0; m < num_bond[i] && !have; m++) have = bond_atom[i][m] == tag[j];
       if (have) continue;
@@ -143,8 +156,11 @@ void CreateIceBonds::command(int narg, char **arg)
     }
   }
 
-  bigint nall;
+  bigint nall, nbonded_local = 0, nbonded = 0;
   double rmax;
+  for (int i = 0; i < atom->nlocal; i++) nbonded_local += (mask[i] & groupbit) && (mask[i] & bondedbit);
+  MPI_Allreduce(&nbonded_local, &nbonded, 1, MPI_LMP_BIGINT, MPI_SUM, world);
+  const bigint ngroup = group->count(igroup);   // collective: on every rank
   MPI_Allreduce(&nadded, &nall, 1, MPI_LMP_BIGINT, MPI_SUM, world);
   MPI_Allreduce(&rmax_local, &rmax, 1, MPI_DOUBLE, MPI_MAX, world);
   atom->nbonds += nall;
@@ -157,5 +173,12 @@ void CreateIceBonds::command(int narg, char **arg)
              (long long) nall, (long long) atom->nbonds, rmax);
     if (screen) fputs(str, screen);
     if (logfile) fputs(str, logfile);
+    if (bondedbit) {
+      snprintf(str, sizeof(str), "create_ice_bonds: %lld of the group's %lld atoms bonded (group %s), %lld without a "
+               "bond\n", (long long) nbonded, (long long) ngroup, arg[4],
+               (long long) (ngroup - nbonded));
+      if (screen) fputs(str, screen);
+      if (logfile) fputs(str, logfile);
+    }
   }
 }

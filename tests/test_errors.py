@@ -58,6 +58,9 @@ CASES = [
      "give the data file's header 'N extra bond per atom' with N >= 1"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds nobody 1 0.01", "group 'nobody' does not exist"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 2.5", "tol must lie in [0, 1]"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 bonded", "'create_ice_bonds group-ID btype tol [bonded group-ID]'"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 group floe", "'create_ice_bonds group-ID btype tol [bonded group-ID]'"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 bonded all", "bonded group-ID cannot be 'all'"),
     # gaps beyond the neighbor lists' reach (2 r + skin 0.01 m = 0.11 m here) cannot be found
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.5", "the largest tol they reach is 0.2"),
     ("bond_style ice", "bond_style ice quasi2d yes\ngroup one id 1\nfix flat one ice/2d",

@@ -27,15 +27,26 @@ sea:    'start modes FILE' (the irregular sea of scripts/jonswap): a file holdin
         2 k2, phase 0.7 on the first) start as their sum: just after tau = 0 the amplitude on
         cos(k2 x) and sin(k2 x) is A (cos, -sin)(0.7 - omega t) within 2 % of A; a mode whose k is not a multiple
         of 2 pi/L, and a missing file, stop the deck naming the file and the line.
+dispersion: issue #16's check 2 by scripts/free-wave-check --k 0.36 (coarse spheres, seed 1: 446
+        spheres, 7 of them rattlers that no bond holds): the water carries exactly the spheres that
+        have a partner within create_ice_bonds' tolerance (counted here from the data file), and
+        each of the floe's two standing shapes rings on water, started travelling, within 1 % of
+        the dispersion relation with that shape's own rigidity from its vibration in vacuum (and
+        so does the standing start's well excited shape). The same check with the rattlers
+        in the water (before they were left dry) missed by +3.2 and +2.9 %: a rattler given the
+        water's pressure by mass share, with no bond to hold it, swings against the floe.
 restart: the free wave to tau = 1 with a restart file at its end, continued one frame by
         tests/decks/free_resume.in: the ice's and the water's energy at the end equal those of the
         uninterrupted run to tau = 2 to 1e-12 (the continued run is the uninterrupted one to the
         last bit: the atoms keep their order and fix wave/ice's and the water's state go on; the
         two decks sum the energies in other orders; a water that lost its start's clock or its
         reference positions would be off by order 1)."""
+import json
 import math
 import os
 import re
+import shutil
+import subprocess
 import sys
 import numpy as np
 import lmp
@@ -60,6 +71,36 @@ if mode == "still":
     rc, out = lmp.run(deck, {"specimen": spec, "steps": 10}, check=False)
     lmp.check(rc != 0 and "reference 'ref' must hold the positions at rest" in out,
               "a refreshing reference stops: " + (out.strip().splitlines() or [""])[-1][-160:])
+    sys.exit(0)
+
+if mode == "dispersion":
+    out = os.path.join(OUT, "dispersion")
+    shutil.rmtree(out, ignore_errors=True)
+    p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "free-wave-check"), "--k", "0.36",
+                        "--jobs", "1", "--out", out], stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                       cwd=lmp.ROOT)
+    lmp.check(p.returncode == 0, "scripts/free-wave-check --k 0.36 ran (rc %d)%s" % (p.returncode, "" if p.returncode
+                                                                                      == 0 else ":\n" + p.stdout[-2000:]))
+    row = json.load(open(os.path.join(out, "free_wave_check.json")))[0]
+    # the bonded spheres, independently: a partner within 1 % of the smaller radius (periodic in x)
+    lines = open(os.path.join(out, "k0.36", "floe.data")).read().splitlines()
+    atoms = np.array([[float(v) for v in l.split()[2:6]] for l in lines[lines.index("Atoms") + 2:] if l.strip()])
+    dx = atoms[:, None, 0] - atoms[None, :, 0]
+    dx -= row["L"] * np.round(dx / row["L"])
+    gap = np.hypot(dx, atoms[:, None, 1] - atoms[None, :, 1]) - (atoms[:, None, 3] + atoms[None, :, 3]) / 2
+    near = gap <= 0.01 * np.minimum(atoms[:, None, 3], atoms[None, :, 3]) / 2
+    np.fill_diagonal(near, False)
+    bonded = int(near.any(axis=1).sum())
+    log = open(os.path.join(out, "k0.36", "vacuum", "log.liggghts")).read()
+    carried = re.search(r"^wave: the water carries (\d+) of (\d+) spheres", log, re.M)
+    lmp.check(carried and int(carried.group(1)) == bonded and int(carried.group(2)) == len(atoms) > bonded,
+              "the water carries the %d bonded of the %d spheres (deck: %s)" % (bonded, len(atoms),
+                                                                                  carried and carried.group(0)))
+    for vac, moving, standing in zip(row["vacuum"], row["travelling"], row["standing"]):
+        gaps = [w["omega"] / vac["expect"] - 1 for w in (moving, standing) if w["omega"] and w["share"] > 0.3]
+        lmp.check(moving["omega"] and all(abs(g) < 0.01 for g in gaps),
+                  "shape at %+.2f rad (E_free %.3f GPa): water omega against the relation with it: %s (within 1 %%)"
+                  % (vac["angle"], vac["E_free"] / 1e9, ", ".join("%+.2f %%" % (100 * g) for g in gaps)))
     sys.exit(0)
 
 spec = lmp.make_packing(os.path.join(OUT, "floe.data"), 2 * math.pi / 0.6, 1.0, 2)
