@@ -236,6 +236,7 @@ CASES = [
     ("run-table", ["--seeds", 0] + RT, 2, "argument --seeds: must be an integer >= 1, got '0'"),
     ("run-table", ["--material", F["ss.txt"]] + RT, 2,
      "argument --material: %s: no 'variable stiffness equal X'" % F["ss.txt"]),
+    ("bending", ["--diameter", 0], 2, "argument --diameter: must be a number in (0, 0.8]"),
     ("bending", ["--material", F["ss.txt"]], 2, "argument --material: %s: no 'variable stiffness equal X'" % F["ss.txt"]),
     ("calibrate", ["x", "--nu", "0.5"], 2, "argument --nu: must be a number in (0, 0.5), got '0.5'"),
     ("calibrate", ["x", "--tol", "0"], 2, "argument --tol: must be a number in (0, 1], got '0'"),
