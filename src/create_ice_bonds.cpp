@@ -91,8 +91,12 @@ void CreateIceBonds::command(int narg, char **arg)
   int bondedbit = 0;   // keyword bonded: the group (made if new, as the group command makes one) of bonded atoms
   if (narg == 5) {
     if (strcmp(arg[4], "all") == 0) error->all(FLERR, "Illegal create_ice_bonds command: bonded group-ID cannot be 'all'");
-    char *empty[4] = {arg[4], (char *) "subtract", (char *) "all", (char *) "all"};
+    char *empty[4] = {arg[4], (char *) "subtract", (char *) "all", (char *) "all"};   // adds no atom
+    FILE *to_screen = screen, *to_log = logfile;   // its "0 atoms in group" would mislead: the count follows below
+    screen = logfile = NULL;
     group->assign(4, empty);
+    screen = to_screen;
+    logfile = to_log;
     bondedbit = group->bitmask[group->find(arg[4])];
   }
 
