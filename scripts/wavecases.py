@@ -174,6 +174,14 @@ def ensemble(results, keys=ENSEMBLE_KEYS):
     return out
 
 
+def water_carries(log):
+    """The spheres the water carries in a free-floe run of input/wave/wave.in (its bonded ones; the
+    packing's rattlers ride dry), from the deck's log text: (count, mass [kg]), or None for a log
+    without the line (another deck, or a run before the rattlers were left dry)."""
+    found = re.search(r"^wave: the water carries (\d+) of \d+ spheres, (\S+) kg", log, re.M)
+    return (int(found.group(1)), float(found.group(2))) if found else None
+
+
 def result_mismatch(r, expect):
     """Why a result (result.json) is not of the runs expected (a dict of the result's keys: material,
     material_digest, tau_end, transmission, forcing, seed, layers, size), or None if it is: a table
@@ -515,9 +523,9 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
         w = ic.read_table(wave, 4, "rows 'tau a_cos a_sin wave_energy'")
         res.update({"forcing": "free", "wave_energy_start_J": float(w[0, 3]), "wave_energy_end_J": float(w[-1, 3]),
                     "wave_energy_kept": float(w[-1, 3] / w[0, 3]) if w[0, 3] else None})
-        carried = re.search(r"^wave: the water carries (\d+) of \d+ spheres", log, re.M)
+        carried = water_carries(log)
         if carried:   # the bonded spheres (the rattlers ride dry); a run without this line carried them all
-            res["water_carries"] = int(carried.group(1))
+            res["water_carries"] = carried[0]
     else:
         res["forcing"] = "imposed"
     if energy:   # the deck's energy balance: E, the work W of the imposed motion, released by breaks,
