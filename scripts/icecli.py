@@ -330,7 +330,23 @@ def run_child(cmd, **kw):
     finally:
         with _children_lock:
             _children.discard(p)
+    if _stopping.is_set():   # stopped by stop_children(): an interruption, not the child's failure
+        raise KeyboardInterrupt
     return subprocess.CompletedProcess(cmd, p.returncode, out)
+
+
+def stop_children():
+    """Stop the children of run_child() now, all at once (SIGTERM, then SIGKILL after 10 s), and
+    any that would start later: for a script's threads on an interruption (parallel() does it;
+    a script with a pool of its own calls it before it leaves the pool)."""
+    with _children_lock:
+        _stopping.set()
+        running = list(_children)
+    for p in running:
+        if p.poll() is None:
+            p.terminate()
+    for p in running:
+        stop(p)
 
 
 def parallel(calls, jobs):
@@ -348,16 +364,9 @@ def parallel(calls, jobs):
                 raise f.exception()
         return [f.result() for f in futures]
     except BaseException:
-        with _children_lock:
-            _stopping.set()
-            running = list(_children)
         for f in futures:
             f.cancel()
-        for p in running:
-            if p.poll() is None:
-                p.terminate()
-        for p in running:
-            stop(p)
+        stop_children()
         raise
     finally:
         pool.shutdown(wait=True)

@@ -6,7 +6,8 @@ nu = 0.3, sigma_t = 2.7 MPa, sigma_c = 9.7 MPa), tolerance 5 %:
   - the material file round-trips: input/calibration/uniaxial.in with -var material FILE and
     the dt its header gives (the same specimen) yields the modulus and the tensile strength the
     header states (its 4 digits), and the bond coefficients the engine echoes are the file's (k^n = stiffness E / D,
-    k^s = shear_ratio k^n, sigma_max = strength E, tau_max = tau_ratio sigma_max);
+    k^s = shear_ratio k^n, sigma_max = strength E, tau_max = tau_ratio sigma_max), and so are the
+    contact law's (K^n = stiffness E D, K^s = shear_ratio K^n);
   - run again, it takes every test from its cache (no engine run) and writes the same file;
   - a 3D slab (--layers 2): one round runs the deck's -var dim 3 and writes a file whose header
     names the slab and -var dim 3; the slab's folder with a layer's recipe stops with a message;
@@ -51,11 +52,17 @@ _, log = lmp.run("input/calibration/uniaxial.in", {"mode": "tension", "sides": "
                                                    os.path.join(OUT, "specimen.data"), "out": run, "strain_end": 3 * 2.7e6 / 6e9,
                                                    "dt": dt})
 r = report.analyse(os.path.join(run, "stress_strain.txt"))
+run_log = open(os.path.join(run, "log.liggghts")).read()
 coeff = [float(v) for v in re.findall(r"^bond_coeff 1 ([-+.e\d]+) ([-+.e\d]+) ([-+.e\d]+) ([-+.e\d]+)$",
-                                      open(os.path.join(run, "log.liggghts")).read(), re.M)[-1]]   # substituted
+                                      run_log, re.M)[-1]]   # substituted
+contact = [float(re.findall(r"^fix ice_%s all property/global %s peratomtypepair 1 ([-+.e\d]+)$" % (k, k), run_log,
+                            re.M)[-1]) for k in ("kn", "kt")]
 kn = val["stiffness"] * 6e9 / 0.1
 want = [kn, val["shear_ratio"] * kn, val["strength"] * 6e9, val["tau_ratio"] * val["strength"] * 6e9]
 lmp.check(np.allclose(coeff, want, rtol=1e-6), "the engine's bond_coeff %s = the file's parameters" % coeff)
+Kn = val["stiffness"] * 6e9 * 0.1
+lmp.check(np.allclose(contact, [Kn, val["shear_ratio"] * Kn], rtol=1e-6),
+          "the engine's contact stiffnesses K^n, K^s = %s N/m = the file's parameters" % contact)
 lmp.check(abs(r["E_eff"] / E - 1) < 1e-3 and abs(r["peak"] / st - 1) < 1e-3,
           "the file round-trips: E %.4g GPa, sigma_t %.4g MPa as its header says" % (r["E_eff"] / 1e9, r["peak"] / 1e6))
 

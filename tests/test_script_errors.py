@@ -389,6 +389,10 @@ term = start("toughness", MAT["layer"], "--seeds", 2, "--jobs", 2, "--out", TOUG
 mine = lambda: [d for d in (os.path.join(TOUGH, "2.5x5_D0.1_s%d_%s" % (s, k)) for s in (1, 2)
                             for k in ("intact", "notch1")) if engines(d)]
 going = wait_for(lambda: len(mine()) == 2, 60)
+rc, out = script("toughness", MAT["layer"], "--seeds", 2, "--out", TOUGH, timeout=15)
+check(rc == 1 and one_line(out, "toughness: %s is in use by another scripts/toughness" % TOUGH) and len(mine()) == 2,
+      "a second toughness into the same --out stops at once: 'is in use by another scripts/toughness'"
+      + ("" if rc == 1 else "\n  got exit %s:\n%s" % (rc, out[-1500:])))
 term.send_signal(signal.SIGTERM)
 try:
     out = term.communicate(timeout=20)[0]
@@ -399,6 +403,25 @@ check(going and term.returncode == 130 and one_line(out, "toughness: interrupted
       "SIGTERM to toughness --jobs 2 stops both running engines and starts none of the queued tests"
       + ("" if term.returncode == 130 and gone else "\n  got exit %s, engines %s:\n%s"
          % (term.returncode, mine(), out[-1500:])))
+# free-wave-check --jobs 2: its runs go on in pools of threads of its own; SIGTERM stops the
+# running engines at once (not when their runs end) and starts none of the runs that follow them
+FWC = os.path.join(W, "fwc")
+term = start("free-wave-check", "--k", 0.36, "--periods", 40, "--jobs", 2, "--out", FWC)   # runs of a minute or more
+fwc_runs = [os.path.join(FWC, "k0.36", r) for r in ("imposed", "vacuum", "static", "standing", "travelling")]
+mine = lambda: [pid for r in fwc_runs for pid in engines(r)]
+going = wait_for(lambda: len(mine()) >= 1, 60)
+t1 = time.time()
+term.send_signal(signal.SIGTERM)
+try:
+    out = term.communicate(timeout=20)[0]
+except subprocess.TimeoutExpired:
+    out = "(still running after 20 s)"
+stopped = time.time() - t1
+gone = wait_for(lambda: not mine(), 5) and not wait_for(lambda: mine(), 3)
+check(going and term.returncode == 130 and one_line(out, "free-wave-check: interrupted") and gone and stopped < 10,
+      "SIGTERM to free-wave-check --jobs 2 stops its running engines at once (exit 130 after %.1f s) and starts none "
+      "of the rest" % stopped + ("" if term.returncode == 130 and gone else "\n  got exit %s, engines %s:\n%s"
+                                 % (term.returncode, mine(), out[-1500:])))
 t_runs = time.time() - t0
 
 # ---- a full disk ---------------------------------------------------------------------------------
