@@ -120,6 +120,19 @@ def one_line(out, text):
     return text in out and "Traceback" not in out
 
 
+def sigterm(p, running, timeout=20):
+    """SIGTERM to a started script p: (its output, the seconds until it exited, whether the
+    engines that running() lists are gone for good: none left within 5 s, none new in 3 s)."""
+    t1 = time.time()
+    p.send_signal(signal.SIGTERM)
+    try:
+        out = p.communicate(timeout=timeout)[0]
+    except subprocess.TimeoutExpired:
+        out = "(still running after %d s)" % timeout
+    stopped = time.time() - t1
+    return out, stopped, wait_for(lambda: not running(), 5) and not wait_for(running, 3)
+
+
 # ---- inputs ------------------------------------------------------------------------------------
 t_start = time.time()
 atexit.register(cleanup)
@@ -371,12 +384,7 @@ check(rc == 1 and one_line(out, "run-table: cannot write %s/table_coarse.txt: Is
 os.rmdir(os.path.join(R, "table_coarse.txt"))
 term = start("run-wave", "2-1", "--tau-end", 20, "--out", RUN["2-1"], *RW)
 going = wait_for(lambda: engines(RUN["2-1"]) and os.path.exists(alpha) and os.path.getsize(alpha) > 200, 30)
-term.send_signal(signal.SIGTERM)          # run-wave alone
-try:
-    out = term.communicate(timeout=20)[0]
-except subprocess.TimeoutExpired:
-    out = "(still running after 20 s)"
-gone = wait_for(lambda: not engines(RUN["2-1"]), 5)
+out, _, gone = sigterm(term, lambda: engines(RUN["2-1"]))   # run-wave alone
 check(going and term.returncode == 130 and one_line(out, "run-wave: interrupted") and gone
       and not os.path.exists(os.path.join(RUN["2-1"], "result.json")),
       "SIGTERM to run-wave stops its engine too: exit 130, 'interrupted', no result"
@@ -393,12 +401,7 @@ rc, out = script("toughness", MAT["layer"], "--seeds", 2, "--out", TOUGH, timeou
 check(rc == 1 and one_line(out, "toughness: %s is in use by another scripts/toughness" % TOUGH) and len(mine()) == 2,
       "a second toughness into the same --out stops at once: 'is in use by another scripts/toughness'"
       + ("" if rc == 1 else "\n  got exit %s:\n%s" % (rc, out[-1500:])))
-term.send_signal(signal.SIGTERM)
-try:
-    out = term.communicate(timeout=20)[0]
-except subprocess.TimeoutExpired:
-    out = "(still running after 20 s)"
-gone = wait_for(lambda: not mine(), 5) and not wait_for(lambda: mine(), 3)
+out, _, gone = sigterm(term, mine)
 check(going and term.returncode == 130 and one_line(out, "toughness: interrupted") and gone,
       "SIGTERM to toughness --jobs 2 stops both running engines and starts none of the queued tests"
       + ("" if term.returncode == 130 and gone else "\n  got exit %s, engines %s:\n%s"
@@ -410,18 +413,25 @@ term = start("free-wave-check", "--k", 0.36, "--periods", 40, "--jobs", 2, "--ou
 fwc_runs = [os.path.join(FWC, "k0.36", r) for r in ("imposed", "vacuum", "static", "standing", "travelling")]
 mine = lambda: [pid for r in fwc_runs for pid in engines(r)]
 going = wait_for(lambda: len(mine()) >= 1, 60)
-t1 = time.time()
-term.send_signal(signal.SIGTERM)
-try:
-    out = term.communicate(timeout=20)[0]
-except subprocess.TimeoutExpired:
-    out = "(still running after 20 s)"
-stopped = time.time() - t1
-gone = wait_for(lambda: not mine(), 5) and not wait_for(lambda: mine(), 3)
+out, stopped, gone = sigterm(term, mine)
 check(going and term.returncode == 130 and one_line(out, "free-wave-check: interrupted") and gone and stopped < 10,
       "SIGTERM to free-wave-check --jobs 2 stops its running engines at once (exit 130 after %.1f s) and starts none "
       "of the rest" % stopped + ("" if term.returncode == 130 and gone else "\n  got exit %s, engines %s:\n%s"
                                  % (term.returncode, mine(), out[-1500:])))
+# run-table --jobs 2: its cases run in a pool's threads; SIGTERM stops the two running (their
+# run-wave and engine) and starts none of those queued
+RTT = os.path.join(W, "table_term")
+term = start("run-table", "--coarse", "--cases", "2-1,2-7,2-6", "--jobs", 2, "--tau-end", 20, "--root", RTT)
+rt_runs = {c: os.path.join(RTT, "case%s_coarse" % c) for c in ("2-1", "2-7", "2-6")}
+mine = lambda: [pid for r in rt_runs.values() for pid in engines(r)]
+going = wait_for(lambda: len(mine()) == 2, 60)
+out, stopped, gone = sigterm(term, mine, timeout=30)
+results = [c for c, r in rt_runs.items() if os.path.exists(os.path.join(r, "result.json"))]
+check(going and term.returncode == 130 and one_line(out, "run-table: stopped case(s) 2-1, 2-7: no result written")
+      and one_line(out, "run-table: interrupted") and gone and not results and stopped < 15,
+      "SIGTERM to run-table --jobs 2 stops its two running cases (exit 130 after %.1f s, no result.json) and starts "
+      "none of the rest" % stopped + ("" if term.returncode == 130 and gone else "\n  got exit %s, engines %s:\n%s"
+                                      % (term.returncode, mine(), out[-1500:])))
 t_runs = time.time() - t0
 
 # ---- a full disk ---------------------------------------------------------------------------------
