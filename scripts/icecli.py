@@ -12,7 +12,8 @@ leaves the old file (or none). Lock() is an flock(2) lock on a file: a run holds
 its folder for as long as it runs, and its engine inherits it (pass_fds), so the folder stays
 locked even if the script is killed before the engine.
 
-A module, not a command: `import icecli as ic` from a script in scripts/."""
+A module, not a command: `import icecli as ic` from a script in scripts/, before numpy (it stops
+with what to do where numpy is missing)."""
 import argparse
 import concurrent.futures
 import contextlib
@@ -40,6 +41,15 @@ def fail(message, status=1):
     sys.stdout.flush()
     print("%s: %s" % (prog(), message), file=sys.stderr, flush=True)
     sys.exit(status)
+
+
+def need_numpy():
+    """Stop (exit 1) with what to do if this Python has no numpy, the module every script needs
+    (before scripts/setup, or a script run with another python3 than Debian's), not a traceback."""
+    import importlib.util
+    if importlib.util.find_spec("numpy") is None:
+        fail("Debian's python3-numpy is missing for %s: run scripts/setup (it installs numpy, scipy, matplotlib "
+             "and VTK's Python module), and the scripts with /usr/bin/python3" % sys.executable)
 
 
 def note(message):
@@ -390,3 +400,6 @@ def main(fn):
         sys.exit(1)
     except OSError as e:
         fail("%s%s" % ("%s: " % e.filename if e.filename else "", e.strerror or e))
+
+
+need_numpy()   # at import: the scripts import icecli before numpy

@@ -16,9 +16,9 @@ import os
 import re
 import subprocess
 
-import numpy as np
-
 import icecli as ic
+
+import numpy as np
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 EXE = os.path.join(ROOT, "build", "bin", "liggghts")

@@ -324,6 +324,14 @@ check(all(p.returncode == 0 for p in makers) and made == 1 and len(atoms) == hea
       + ("" if made == 1 else "\n" + "\n".join(outs)))
 t_race = time.time() - t0
 
+# ---- a Python without numpy (here Debian's with its site packages off, -S): what to do, no traceback
+for name in ("make-packing", "run-wave", "calibration-report"):
+    p = subprocess.run(["/usr/bin/python3", "-S", os.path.join(SCRIPTS, name), "--help"], stdout=subprocess.PIPE,
+                       stderr=subprocess.STDOUT, text=True, cwd=W)
+    check(p.returncode == 1 and one_line(p.stdout, "%s: Debian's python3-numpy is missing for " % name)
+          and "run scripts/setup" in p.stdout, "%s without numpy: exit 1, 'Debian's python3-numpy is missing ... run "
+          "scripts/setup'" % name + ("" if p.returncode == 1 else "\n  got exit %s:\n%s" % (p.returncode, p.stdout[-800:])))
+
 # ---- finished runs, a killed rerun, two runs into one folder -------------------------------------
 t0 = time.time()
 R = os.path.join(W, "table")

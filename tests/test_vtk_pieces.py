@@ -90,3 +90,20 @@ for g, p in zip(gathered, pieced):
     lmp.check(ka.shape == kb.shape and np.array_equal(ka[:, :4], kb[:, :4]) and
               np.allclose(dx, np.round(dx), atol=1e-9) and np.allclose(ka[:, 5:], kb[:, 5:], atol=1e-9),
               "tau %.2f: the same %d breaks, at the same points (up to a periodic image)" % (g.time, len(ka)))
+
+# scripts/run-wave --pieces on 2 ranks (the coarse Case 2-7 floe to tau = 0.5): its frames are the
+# pieces' indices, and the run is summarized from them as a gathered run is (result.json, every
+# atom in a fragment of fragments.txt)
+import json        # noqa: E402
+import subprocess  # noqa: E402
+RW = os.path.join(OUT, "run-wave")
+p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "run-wave"), "2-7", "--coarse", "--np", "2",
+                    "--pieces", "--tau-end", "0.5", "--quiet", "--out", RW, "--exe", os.environ["LIGGGHTS"]],
+                   stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=lmp.ROOT)
+frames = wavecases.frames(RW) if p.returncode == 0 else []
+lmp.check(p.returncode == 0 and len(frames) == 2 and all(f.parts[k].endswith(".pvtp") for f in frames for k in f.parts),
+          "run-wave --pieces --np 2: its 2 frames are .pvtp indices" + ("" if p.returncode == 0 else ":\n" + p.stdout[-1500:]))
+res = json.load(open(os.path.join(RW, "result.json")))
+frag = np.loadtxt(os.path.join(RW, "fragments.txt"), ndmin=2)
+lmp.check(res["np"] == 2 and int(frag[:, 1].sum()) == res["atoms"] == read(frames[-1].parts["particles"]).GetNumberOfPoints(),
+          "run-wave --pieces: result.json on 2 ranks, its fragments.txt holds all %d atoms of the last frame" % res["atoms"])
