@@ -300,17 +300,6 @@ def locked(path):
         return str(e)
 
 
-def call(cmd, **kw):
-    """subprocess.call, but an interrupted script stops the child too (SIGTERM, then SIGKILL
-    after 10 s) before it goes on with the interruption."""
-    p = subprocess.Popen(cmd, **kw)
-    try:
-        return p.wait()
-    except BaseException:
-        stop(p)
-        raise
-
-
 def stop(p, grace=10.0):
     """Stop a child process (subprocess.Popen): SIGTERM, then SIGKILL after `grace` s."""
     if p.poll() is None:
@@ -322,33 +311,69 @@ def stop(p, grace=10.0):
             p.wait()
 
 
+# The children of call() and run_child(), which stop_children() stops; once it has, none starts
+# in this process again (every script stops after an interruption or a failure)
 _children, _children_lock = set(), threading.Lock()
 _stopping = threading.Event()
 
 
-def run_child(cmd, **kw):
-    """subprocess.run(cmd) with stdout and stderr as one text, as a child that parallel() stops
-    when the script is interrupted (the engine of a thread of the pool); once parallel() is
-    stopping, a child that starts is stopped at once."""
+def _started(cmd, **kw):
+    """A registered child (subprocess.Popen), or KeyboardInterrupt once stop_children() has run."""
     with _children_lock:
         if _stopping.is_set():
             raise KeyboardInterrupt
-        p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace", **kw)
+        p = subprocess.Popen(cmd, **kw)
         _children.add(p)
+    return p
+
+
+_INTERRUPTED = {130, -signal.SIGINT, -signal.SIGTERM, -signal.SIGHUP}   # a script's exit 130, or the signal
+
+
+def _ended(p):
+    """Unregister a child; KeyboardInterrupt if stop_children() ran meanwhile or the child was
+    interrupted itself (Ctrl-C or a kill of the process group reaches the children as the script:
+    this thread must not start the next one before the main thread stops them all)."""
+    with _children_lock:
+        _children.discard(p)
+    if p.returncode in _INTERRUPTED:
+        stop_children()
+    if _stopping.is_set():
+        raise KeyboardInterrupt
+
+
+def call(cmd, **kw):
+    """subprocess.call, but an interrupted script stops the child too (SIGTERM, then SIGKILL
+    after 10 s) before it goes on with the interruption; stop_children() stops it as well (a
+    child of a thread)."""
+    p = _started(cmd, **kw)
+    try:
+        p.wait()
+    except BaseException:
+        stop(p)
+        raise
+    finally:
+        _ended(p)
+    return p.returncode
+
+
+def run_child(cmd, **kw):
+    """subprocess.run(cmd) with stdout and stderr as one text, as a child that stop_children()
+    (parallel() on an interruption or a failure) stops; once it has, a child is not started
+    (KeyboardInterrupt)."""
+    p = _started(cmd, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, errors="replace", **kw)
     try:
         out, _ = p.communicate()
     finally:
-        with _children_lock:
-            _children.discard(p)
-    if _stopping.is_set():   # stopped by stop_children(): an interruption, not the child's failure
-        raise KeyboardInterrupt
+        _ended(p)
     return subprocess.CompletedProcess(cmd, p.returncode, out)
 
 
 def stop_children():
-    """Stop the children of run_child() now, all at once (SIGTERM, then SIGKILL after 10 s), and
-    any that would start later: for a script's threads on an interruption (parallel() does it;
-    a script with a pool of its own calls it before it leaves the pool)."""
+    """Stop every child of call() and run_child() now, all at once (SIGTERM to each, then SIGKILL
+    to each still there 10 s later), and refuse any later one: for a script's threads on an
+    interruption or a failure, once for the process (parallel() does it; a script with a pool of
+    its own calls it before it leaves the pool)."""
     with _children_lock:
         _stopping.set()
         running = list(_children)
@@ -383,12 +408,13 @@ def parallel(calls, jobs):
 
 
 def main(fn):
-    """Run a script's main(): SIGTERM and SIGHUP interrupt it as Ctrl-C does; an interruption
-    stops with 'PROG: interrupted' (exit 130), an unexpected I/O error with 'PROG: FILE: why'
-    (exit 1), a closed pipe (| head) quietly; never a traceback for these."""
+    """Run a script's main(): Ctrl-C, SIGTERM and SIGHUP interrupt it (no child starts after);
+    an interruption stops with 'PROG: interrupted' (exit 130), an unexpected I/O error with
+    'PROG: FILE: why' (exit 1), a closed pipe (| head) quietly; never a traceback for these."""
     def interrupt(signum, frame):
+        _stopping.set()   # from here on no child starts (a thread's next run among them)
         raise KeyboardInterrupt
-    for s in (signal.SIGTERM, signal.SIGHUP):
+    for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
         signal.signal(s, interrupt)
     try:
         fn()

@@ -47,8 +47,8 @@ lmp.check(st["asymmetry"] < 1e-3 and E[0] > 0,
           "Maxwell-Betti: compliance asymmetry %.1e; static rigidities %.3f and %.3f GPa" % (st["asymmetry"],
                                                                                            E[0] / 1e9, E[1] / 1e9))
 omega_b = 10.0 * K / 0.3
-run = fwc.engine(floe, os.path.join(OUT, "imposed"), D, dt, None, {"A2": repr(fwc.AMPLITUDE), "omega": repr(omega_b),
-                                                                   "ramp": "0.1", "tau_end": "0.5"})
+run = fwc.engine(floe, os.path.join(OUT, "imposed"), D, dt, None, fwc.AMPLITUDE, {"omega": repr(omega_b), "ramp": "0.1",
+                                                                                  "tau_end": "0.5"})
 E_imposed = float(np.mean([f["E_bend"] for f in wc.bending(run, floe, fwc.AMPLITUDE, omega_b, dt, E=fwc.E_PLATE)]))
 lmp.check(E_imposed >= 0.5 * (E[0] + E[1]) and E[0] > E_imposed / 3,
           "the imposed test's %.3f GPa bounds the static rigidities' mean %.3f GPa from above, within 3x"

@@ -10,11 +10,15 @@ and a result is trusted only if the run that wrote it finished:
     no file; run-wave writes no result; run-table stops likewise if its table is a folder;
   - a killed rerun: run-wave killed mid-run (the whole process group, SIGKILL) leaves no
     result.json beside its outputs, and run-table --collect does not table it (nor a corrupt
-    or truncated result.json), naming the cases; SIGTERM to run-wave stops its engine too, and
-    to toughness --jobs 2 its two engines, starting none of its queued tests;
-  - two runs into one folder: the second stops at once, naming the folder;
-  - two processes that need one floe: it is made once, and both use it.
-Runs on the coarse Case 2-1/2-7 floe (the coarse table's packing) to tau = 0.5, in about 40 s.
+    or truncated result.json), naming the cases; SIGTERM to run-wave stops its engine too, to
+    toughness --jobs 2 its two engines, starting none of its queued tests, to free-wave-check its
+    running engines at once (within 3 s; before, they ran to their end), to run-table --jobs 2
+    its two cases; Ctrl-C to run-table's process group starts none of its queued cases;
+  - two runs into one folder (run-wave's, toughness's --out): the second stops at once, naming it;
+  - two processes that need one floe: it is made once, and both use it;
+  - a Python without numpy (Debian's with -S): 'Debian's python3-numpy is missing ... run
+    scripts/setup', exit 1, no traceback.
+Runs on the coarse Case 2-1/2-7 floe (the coarse table's packing) to tau = 0.5, in about 80 s.
 ICE_SCRIPTS=DIR runs the checks against the scripts in DIR (e.g. an older checkout's
 scripts/); --keep-going reports every failing check instead of stopping at the first."""
 import atexit
@@ -121,16 +125,33 @@ def one_line(out, text):
 
 
 def sigterm(p, running, timeout=20):
-    """SIGTERM to a started script p: (its output, the seconds until it exited, whether the
-    engines that running() lists are gone for good: none left within 5 s, none new in 3 s)."""
+    """SIGTERM to a started script p: (its output, the seconds until the engines that running()
+    lists were gone (None: not within 10 s), whether they stayed gone for 3 s after its exit)."""
     t1 = time.time()
     p.send_signal(signal.SIGTERM)
+    gone_after = time.time() - t1 if wait_for(lambda: not running(), 10) else None
     try:
         out = p.communicate(timeout=timeout)[0]
     except subprocess.TimeoutExpired:
         out = "(still running after %d s)" % timeout
-    stopped = time.time() - t1
-    return out, stopped, wait_for(lambda: not running(), 5) and not wait_for(running, 3)
+    return out, gone_after, gone_after is not None and not wait_for(running, 3)
+
+
+def secs(t):
+    return "%.1f" % t if t is not None else "> 10"
+
+
+def engines_under(folder):
+    """pids of the engines whose output folder (-var out) lies in folder."""
+    found = []
+    for d in glob.glob("/proc/[0-9]*/cmdline"):
+        try:
+            words = open(d, "rb").read().decode(errors="replace").split("\0")
+        except OSError:
+            continue
+        if words[0].endswith("liggghts") and any(w.startswith(folder + os.sep) for w in words):
+            found.append(int(d.split("/")[2]))
+    return found
 
 
 # ---- inputs ------------------------------------------------------------------------------------
@@ -417,15 +438,15 @@ check(going and term.returncode == 130 and one_line(out, "toughness: interrupted
 # free-wave-check --jobs 2: its runs go on in pools of threads of its own; SIGTERM stops the
 # running engines at once (not when their runs end) and starts none of the runs that follow them
 FWC = os.path.join(W, "fwc")
-term = start("free-wave-check", "--k", 0.36, "--periods", 40, "--jobs", 2, "--out", FWC)   # runs of a minute or more
-fwc_runs = [os.path.join(FWC, "k0.36", r) for r in ("imposed", "vacuum", "static", "standing", "travelling")]
-mine = lambda: [pid for r in fwc_runs for pid in engines(r)]
+term = start("free-wave-check", "--k", 0.36, "--periods", 40, "--jobs", 2, "--out", FWC)   # runs of 10 s or more
+mine = lambda: engines_under(FWC)
 going = wait_for(lambda: len(mine()) >= 1, 60)
-out, stopped, gone = sigterm(term, mine)
-check(going and term.returncode == 130 and one_line(out, "free-wave-check: interrupted") and gone and stopped < 10,
-      "SIGTERM to free-wave-check --jobs 2 stops its running engines at once (exit 130 after %.1f s) and starts none "
-      "of the rest" % stopped + ("" if term.returncode == 130 and gone else "\n  got exit %s, engines %s:\n%s"
-                                 % (term.returncode, mine(), out[-1500:])))
+out, after, gone = sigterm(term, mine)
+check(going and term.returncode == 130 and one_line(out, "free-wave-check: interrupted") and gone and after < 3,
+      "SIGTERM to free-wave-check --jobs 2 stops its running engines at once (gone %s s after it) and starts none "
+      "of the rest" % secs(after) + ("" if term.returncode == 130 and gone else
+                                                                         "\n  got exit %s, engines %s:\n%s"
+                                                                         % (term.returncode, mine(), out[-1500:])))
 # run-table --jobs 2: its cases run in a pool's threads; SIGTERM stops the two running (their
 # run-wave and engine) and starts none of those queued
 RTT = os.path.join(W, "table_term")
@@ -433,13 +454,29 @@ term = start("run-table", "--coarse", "--cases", "2-1,2-7,2-6", "--jobs", 2, "--
 rt_runs = {c: os.path.join(RTT, "case%s_coarse" % c) for c in ("2-1", "2-7", "2-6")}
 mine = lambda: [pid for r in rt_runs.values() for pid in engines(r)]
 going = wait_for(lambda: len(mine()) == 2, 60)
-out, stopped, gone = sigterm(term, mine, timeout=30)
+out, after, gone = sigterm(term, mine, timeout=30)
 results = [c for c, r in rt_runs.items() if os.path.exists(os.path.join(r, "result.json"))]
 check(going and term.returncode == 130 and one_line(out, "run-table: stopped case(s) 2-1, 2-7: no result written")
-      and one_line(out, "run-table: interrupted") and gone and not results and stopped < 15,
-      "SIGTERM to run-table --jobs 2 stops its two running cases (exit 130 after %.1f s, no result.json) and starts "
-      "none of the rest" % stopped + ("" if term.returncode == 130 and gone else "\n  got exit %s, engines %s:\n%s"
-                                      % (term.returncode, mine(), out[-1500:])))
+      and one_line(out, "run-table: interrupted") and gone and not results and after < 15,
+      "SIGTERM to run-table --jobs 2 stops its two running cases (gone %s s after it, no result.json) and starts "
+      "none of the rest" % secs(after) + ("" if term.returncode == 130 and gone else "\n  got exit %s, engines %s:\n%s"
+                                          % (term.returncode, mine(), out[-1500:])))
+# Ctrl-C: SIGINT to the whole process group, which reaches run-wave and its engine as run-table;
+# the case queued behind the running one does not start (a thread of the pool must not take it)
+RTI = os.path.join(W, "table_int")
+term = start("run-table", "--coarse", "--cases", "2-1,2-7", "--jobs", 1, "--tau-end", 20, "--root", RTI)
+mine = lambda: engines_under(RTI)
+going = wait_for(lambda: len(mine()) == 1, 60)
+os.killpg(term.pid, signal.SIGINT)
+try:
+    out = term.communicate(timeout=30)[0]
+except subprocess.TimeoutExpired:
+    out = "(still running after 30 s)"
+queued = os.path.join(RTI, "case2-7_coarse")
+check(going and term.returncode == 130 and one_line(out, "run-table: stopped case(s) 2-1: no result written")
+      and not wait_for(mine, 3) and not os.path.exists(queued),
+      "Ctrl-C to run-table's process group: exit 130, case 2-1 stopped, the queued 2-7 never started (no folder)"
+      + ("" if term.returncode == 130 else "\n  got exit %s:\n%s" % (term.returncode, out[-1500:])))
 t_runs = time.time() - t0
 
 # ---- a full disk ---------------------------------------------------------------------------------

@@ -8,7 +8,9 @@ vtk_output (5.2 m, A2 = 5 mm at k2 = 1.2 1/m) on 2 ranks, run gathered and in pi
   - every frame's parts, read through the index, hold what the gathered run's hold: the same
     particles (id, position, radius, fragment), the same bonds (ids, strain), the same breaks
     (ids, step, mode; the place where the pieces' atoms are, the same point up to a periodic
-    image of the floe)."""
+    image of the floe);
+  - scripts/run-wave --pieces on 2 ranks (the coarse Case 2-7 floe to tau = 0.5): its frames are
+    .pvtp indices and its result.json and fragments.txt are made from them (every atom counted)."""
 import math
 import os
 import sys
@@ -98,7 +100,7 @@ import json        # noqa: E402
 import subprocess  # noqa: E402
 RW = os.path.join(OUT, "run-wave")
 p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "run-wave"), "2-7", "--coarse", "--np", "2",
-                    "--pieces", "--tau-end", "0.5", "--quiet", "--out", RW, "--exe", os.environ["LIGGGHTS"]],
+                    "--pieces", "--tau-end", "0.5", "--quiet", "--out", RW, "--exe", lmp.binary()],
                    stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, cwd=lmp.ROOT)
 frames = wavecases.frames(RW) if p.returncode == 0 else []
 lmp.check(p.returncode == 0 and len(frames) == 2 and all(f.parts[k].endswith(".pvtp") for f in frames for k in f.parts),
