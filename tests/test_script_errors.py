@@ -73,15 +73,17 @@ def start(name, *args):
     return p
 
 
-def engines(folder):
-    """pids of the engines (liggghts processes) whose command line names the folder."""
+def engines(folder, under=False):
+    """pids of the engines (liggghts processes) whose command line names the folder (under: a
+    path in it, e.g. the -var out of each of a script's runs there)."""
     found = []
     for d in glob.glob("/proc/[0-9]*/cmdline"):
         try:
             words = open(d, "rb").read().decode(errors="replace").split("\0")
         except OSError:
             continue
-        if words[0].endswith("liggghts") and folder in words:
+        named = any(w.startswith(folder + os.sep) for w in words) if under else folder in words
+        if words[0].endswith("liggghts") and named:
             found.append(int(d.split("/")[2]))
     return found
 
@@ -139,19 +141,6 @@ def sigterm(p, running, timeout=20):
 
 def secs(t):
     return "%.1f" % t if t is not None else "> 10"
-
-
-def engines_under(folder):
-    """pids of the engines whose output folder (-var out) lies in folder."""
-    found = []
-    for d in glob.glob("/proc/[0-9]*/cmdline"):
-        try:
-            words = open(d, "rb").read().decode(errors="replace").split("\0")
-        except OSError:
-            continue
-        if words[0].endswith("liggghts") and any(w.startswith(folder + os.sep) for w in words):
-            found.append(int(d.split("/")[2]))
-    return found
 
 
 # ---- inputs ------------------------------------------------------------------------------------
@@ -439,7 +428,7 @@ check(going and term.returncode == 130 and one_line(out, "toughness: interrupted
 # running engines at once (not when their runs end) and starts none of the runs that follow them
 FWC = os.path.join(W, "fwc")
 term = start("free-wave-check", "--k", 0.36, "--periods", 40, "--jobs", 2, "--out", FWC)   # runs of 10 s or more
-mine = lambda: engines_under(FWC)
+mine = lambda: engines(FWC, under=True)
 going = wait_for(lambda: len(mine()) >= 1, 60)
 out, after, gone = sigterm(term, mine)
 check(going and term.returncode == 130 and one_line(out, "free-wave-check: interrupted") and gone and after < 3,
@@ -465,7 +454,7 @@ check(going and term.returncode == 130 and one_line(out, "run-table: stopped cas
 # the case queued behind the running one does not start (a thread of the pool must not take it)
 RTI = os.path.join(W, "table_int")
 term = start("run-table", "--coarse", "--cases", "2-1,2-7", "--jobs", 1, "--tau-end", 20, "--root", RTI)
-mine = lambda: engines_under(RTI)
+mine = lambda: engines(RTI, under=True)
 going = wait_for(lambda: len(mine()) == 1, 60)
 os.killpg(term.pid, signal.SIGINT)
 try:
