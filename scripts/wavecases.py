@@ -562,13 +562,14 @@ def read_result(run, fresh=True):
     return res
 
 
-def lock_run(run):
-    """Take the lock of a run folder (run/.run.lock), or stop (exit 1) if another run holds it."""
+def lock_run(run, by="run"):
+    """Take the lock of a run folder (run/.run.lock), or stop (exit 1) if another `by` (a run, or a
+    script that runs many in the folder) holds it."""
     try:
         return ic.Lock(os.path.join(run, ".run.lock"))
     except ic.Busy as e:
-        ic.fail("%s is in use by another run (started by pid %s): wait for it to end, or give another --out"
-                % (run, e))
+        ic.fail("%s is in use by another %s (started by pid %s): wait for it to end, or give another --out"
+                % (run, by, e))
 
 
 def running(run):

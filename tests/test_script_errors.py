@@ -126,11 +126,15 @@ def one_line(out, text):
     return text in out and "Traceback" not in out
 
 
-def sigterm(p, running, timeout=20):
-    """SIGTERM to a started script p: (its output, the seconds until the engines that running()
-    lists were gone (None: not within 10 s), whether they stayed gone for 3 s after its exit)."""
+def interrupt(p, running, timeout=20, sig=signal.SIGTERM, group=False):
+    """sig to a started script p (group: to its whole process group, as Ctrl-C in a terminal):
+    (its output, the seconds until the engines that running() lists were gone (None: not within
+    10 s), whether they stayed gone for 3 s after its exit)."""
     t1 = time.time()
-    p.send_signal(signal.SIGTERM)
+    if group:
+        os.killpg(p.pid, sig)
+    else:
+        p.send_signal(sig)
     gone_after = time.time() - t1 if wait_for(lambda: not running(), 10) else None
     try:
         out = p.communicate(timeout=timeout)[0]
@@ -402,7 +406,7 @@ check(rc == 1 and one_line(out, "run-table: cannot write %s/table_coarse.txt: Is
 os.rmdir(os.path.join(R, "table_coarse.txt"))
 term = start("run-wave", "2-1", "--tau-end", 20, "--out", RUN["2-1"], *RW)
 going = wait_for(lambda: engines(RUN["2-1"]) and os.path.exists(alpha) and os.path.getsize(alpha) > 200, 30)
-out, _, gone = sigterm(term, lambda: engines(RUN["2-1"]))   # run-wave alone
+out, _, gone = interrupt(term, lambda: engines(RUN["2-1"]))   # run-wave alone
 check(going and term.returncode == 130 and one_line(out, "run-wave: interrupted") and gone
       and not os.path.exists(os.path.join(RUN["2-1"], "result.json")),
       "SIGTERM to run-wave stops its engine too: exit 130, 'interrupted', no result"
@@ -419,7 +423,7 @@ rc, out = script("toughness", MAT["layer"], "--seeds", 2, "--out", TOUGH, timeou
 check(rc == 1 and one_line(out, "toughness: %s is in use by another scripts/toughness" % TOUGH) and len(mine()) == 2,
       "a second toughness into the same --out stops at once: 'is in use by another scripts/toughness'"
       + ("" if rc == 1 else "\n  got exit %s:\n%s" % (rc, out[-1500:])))
-out, _, gone = sigterm(term, mine)
+out, _, gone = interrupt(term, mine)
 check(going and term.returncode == 130 and one_line(out, "toughness: interrupted") and gone,
       "SIGTERM to toughness --jobs 2 stops both running engines and starts none of the queued tests"
       + ("" if term.returncode == 130 and gone else "\n  got exit %s, engines %s:\n%s"
@@ -430,7 +434,7 @@ FWC = os.path.join(W, "fwc")
 term = start("free-wave-check", "--k", 0.36, "--periods", 40, "--jobs", 2, "--out", FWC)   # runs of 10 s or more
 mine = lambda: engines(FWC, under=True)
 going = wait_for(lambda: len(mine()) >= 1, 60)
-out, after, gone = sigterm(term, mine)
+out, after, gone = interrupt(term, mine)
 check(going and term.returncode == 130 and one_line(out, "free-wave-check: interrupted") and gone and after < 3,
       "SIGTERM to free-wave-check --jobs 2 stops its running engines at once (gone %s s after it) and starts none "
       "of the rest" % secs(after) + ("" if term.returncode == 130 and gone else
@@ -443,7 +447,7 @@ term = start("run-table", "--coarse", "--cases", "2-1,2-7,2-6", "--jobs", 2, "--
 rt_runs = {c: os.path.join(RTT, "case%s_coarse" % c) for c in ("2-1", "2-7", "2-6")}
 mine = lambda: [pid for r in rt_runs.values() for pid in engines(r)]
 going = wait_for(lambda: len(mine()) == 2, 60)
-out, after, gone = sigterm(term, mine, timeout=30)
+out, after, gone = interrupt(term, mine, timeout=30)
 results = [c for c, r in rt_runs.items() if os.path.exists(os.path.join(r, "result.json"))]
 check(going and term.returncode == 130 and one_line(out, "run-table: stopped case(s) 2-1, 2-7: no result written")
       and one_line(out, "run-table: interrupted") and gone and not results and after < 15,
@@ -456,14 +460,10 @@ RTI = os.path.join(W, "table_int")
 term = start("run-table", "--coarse", "--cases", "2-1,2-7", "--jobs", 1, "--tau-end", 20, "--root", RTI)
 mine = lambda: engines(RTI, under=True)
 going = wait_for(lambda: len(mine()) == 1, 60)
-os.killpg(term.pid, signal.SIGINT)
-try:
-    out = term.communicate(timeout=30)[0]
-except subprocess.TimeoutExpired:
-    out = "(still running after 30 s)"
+out, _, gone = interrupt(term, mine, timeout=30, sig=signal.SIGINT, group=True)
 queued = os.path.join(RTI, "case2-7_coarse")
 check(going and term.returncode == 130 and one_line(out, "run-table: stopped case(s) 2-1: no result written")
-      and not wait_for(mine, 3) and not os.path.exists(queued),
+      and gone and not os.path.exists(queued),
       "Ctrl-C to run-table's process group: exit 130, case 2-1 stopped, the queued 2-7 never started (no folder)"
       + ("" if term.returncode == 130 else "\n  got exit %s:\n%s" % (term.returncode, out[-1500:])))
 t_runs = time.time() - t0

@@ -11,8 +11,10 @@ vtk_output (5.2 m, A2 = 5 mm at k2 = 1.2 1/m) on 2 ranks, run gathered and in pi
     image of the floe);
   - scripts/run-wave --pieces on 2 ranks (the coarse Case 2-7 floe to tau = 0.5): its frames are
     .pvtp indices and its result.json and fragments.txt are made from them (every atom counted)."""
+import json
 import math
 import os
+import subprocess
 import sys
 import tempfile
 import numpy as np
@@ -96,8 +98,6 @@ for g, p in zip(gathered, pieced):
 # scripts/run-wave --pieces on 2 ranks (the coarse Case 2-7 floe to tau = 0.5): its frames are the
 # pieces' indices, and the run is summarized from them as a gathered run is (result.json, every
 # atom in a fragment of fragments.txt)
-import json        # noqa: E402
-import subprocess  # noqa: E402
 RW = os.path.join(OUT, "run-wave")
 p = subprocess.run(["/usr/bin/python3", os.path.join(lmp.ROOT, "scripts", "run-wave"), "2-7", "--coarse", "--np", "2",
                     "--pieces", "--tau-end", "0.5", "--quiet", "--out", RW, "--exe", lmp.binary()],
