@@ -13,15 +13,16 @@ ranks:  an elastic free wave (1 mm, k2 = 0.6 1/m, no friction) on 1 and 2 ranks:
 energy: the same wave over 10 periods with the water (rho_w = 1025) and without (rho_w = 1e-6):
         the water's energy exchanges with the ice's (it holds more than a third of it at times),
         and the total ice + water drifts within the dry floe's bound, 0.5 % over 10 periods (the
-        contacts' and the time step's drift). The two drifts are not compared more closely: each
-        moves by 2x with the runs' last bits (0.17 % wet against 0.12 or 0.27 % dry for two
-        roundings of the same scene); the water's own conservation, 1e-5 over 20 periods, is in
-        tests/unit/test_ice_water_columns.cpp. Issue #16's check 3: the wave on water with the
-        contact springs at 1e-6 of the seed's (tests/decks/no_contacts.in) keeps ice + water to
-        1e-5 of its energy over the 10 periods (5e-6 measured; 2e-6 at dt/2): the bonds, the
-        water's implicit added mass and the time step conserve it; what the seed's contacts add
-        (1.7e-3; 3e-4 at dt/2, 1.6e-4 at dt/4) is their switch at the bonded pairs' rest length
-        (docs/stability.md, "Long free runs").
+        contacts' and the time step's drift; measured 3.6e-5 wet, 1.4e-4 dry). The two drifts are
+        not compared more closely: each moves by 2x with the runs' last bits; the water's own
+        conservation, 1e-5 over 20 periods, is in tests/unit/test_ice_water_columns.cpp.
+        Issue #16's check 3, 1e-5 over 10 periods: (a) the wave on water with the contact springs
+        at 1e-6 of the seed's (tests/decks/no_contacts.in) at the decks' step (9.2e-6 measured):
+        the bonds, the water's implicit added mass and the time step conserve it; (b) the seed's
+        contact law at a quarter of the decks' step, 3.1e-6 s (6.9e-6 measured), and its drift
+        smaller than at the decks' step by more than 2 times (5.2 measured): what the seed's
+        contacts add at the decks' step (3.6e-5) is their switch at the bonded pairs' rest length
+        and falls about as dt (docs/wave-cases.md, "Its energy").
 sea:    'start modes FILE' (the irregular sea of scripts/jonswap): a file holding the travelling
         wave's one mode gives the same run as 'start travelling' to round-off; two modes (k2 and
         2 k2, phase 0.7 on the first) start as their sum: just after tau = 0 the amplitude on
@@ -137,6 +138,11 @@ elif mode == "energy":
     drift_bare = np.abs(bare[:, 3] - bare[0, 3]).max() / bare[0, 3]
     lmp.check(drift_bare < 1e-5, "without the contacts' switch ice + water keep their energy to %.3g over 10 periods "
               "(< 1e-5)" % drift_bare)
+    fine = wave("wet_dt_quarter", tau_end=20, dt=3.1e-6)
+    drift_fine = np.abs(fine[:, 3] - fine[0, 3]).max() / fine[0, 3]
+    lmp.check(drift_fine < 1e-5 and drift_fine < drift_wet / 2,
+              "the seed's contacts at dt/4: ice + water keep their energy to %.3g over 10 periods (< 1e-5; %.3g at the "
+              "decks' dt, more than 2 times that)" % (drift_fine, drift_wet))
 elif mode == "sea":
     length = lmp.data_box(spec)[0]
     k = 2 * math.pi / length
