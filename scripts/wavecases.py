@@ -428,6 +428,25 @@ def read_faces(path):
     return pts[conn].reshape(len(offsets) - 1, size.pop(), 3)
 
 
+def section_bonds(bonds, length):
+    """The bonds that cross each section x = const of a floe periodic in x: bonds (N x 2 x 3, each
+    a line between its atoms' centres, the closest images, as dump ice/vtk's bonds part draws it)
+    and the period; returns (starts, ends, counts) of the intervals of x in [0, length) over which
+    the count is constant (a section's bending rigidity needs bonds across it: a section that few
+    cross is where a floe kinks)."""
+    import numpy as np
+    lo, hi = bonds[:, :, 0].min(axis=1), bonds[:, :, 0].max(axis=1)
+    shift = np.floor(lo / length) * length
+    lo, hi = lo - shift, hi - shift   # lo in [0, length), hi < lo + length
+    wraps = hi > length   # crosses the seam: covers [lo, length) and [0, hi - length)
+    at = np.concatenate([lo, hi[~wraps], hi[wraps] - length, [0.0, length]])
+    step = np.concatenate([np.ones(len(lo)), -np.ones((~wraps).sum()), -np.ones(wraps.sum()), [0.0, 0.0]])
+    order = np.argsort(at, kind="stable")
+    at, counts = at[order], wraps.sum() + np.cumsum(step[order])
+    keep = np.diff(at) > 0
+    return at[:-1][keep], at[1:][keep], counts[:-1][keep].astype(int)
+
+
 def exaggerate(points, centres, factor, length):
     """points with their y moved by (factor - 1) w(x): w the floe's mid-line deflection at x,
     the mean y of the particle centres in 1 m bins along the periodic length, interpolated, less

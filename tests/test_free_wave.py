@@ -97,6 +97,17 @@ if mode == "dispersion":
     lmp.check(carried and int(carried.group(1)) == bonded and int(carried.group(2)) == len(atoms) > bonded,
               "the water carries the %d bonded of the %d spheres (deck: %s)" % (bonded, len(atoms),
                                                                                   carried and carried.group(0)))
+    # the bonds across the floe's sections, independently: the same pairs' spans x_i .. x_i + dx (closest image)
+    i, j = np.nonzero(np.triu(near))
+    span = lambda x: ((x - atoms[i, 0]) % row["L"] < -dx[i, j]) | ((x - atoms[j, 0]) % row["L"] < dx[i, j])
+    crossing = lambda x: int(span(x).sum())
+    grid = np.linspace(0, row["L"], 4001)[:-1]
+    counts = np.array([crossing(x) for x in grid])
+    sec = row["sections"]
+    lmp.check(crossing(sec["x"]) == sec["fewest"] <= counts.min() and abs(counts.mean() / sec["mean"] - 1) < 0.01,
+              "the weakest section: %d bonds at x = %.2f m (a count from the data file: %d there, at least %d on a grid; "
+              "mean %.2f against %.2f)" % (sec["fewest"], sec["x"], crossing(sec["x"]), counts.min(), sec["mean"],
+                                           counts.mean()))
     for vac, moving, standing in zip(row["vacuum"], row["travelling"], row["standing"]):
         gaps = [w["omega"] / vac["expect"] - 1 for w in (moving, standing) if w["omega"] and w["share"] > 0.3]
         lmp.check(moving["omega"] and all(abs(g) < 0.01 for g in gaps),
