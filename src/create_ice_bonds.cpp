@@ -1,11 +1,13 @@
 /* LIGGGHTS-ICE: create_ice_bonds (see create_ice_bonds.h).
 
-   create_ice_bonds group-ID btype tol [bonded group-ID]
+   create_ice_bonds group-ID btype tol [bonded group-ID] [diameter D]
    bonds each pair i, j of the group whose gap d - (r_i + r_j) is at most tol * min(r_i, r_j).
    The bond is stored on the atom with the lower ID; its rest length is taken at the first step
    (bond_style ice), so a new bond carries no load. `bonded ID` adds every atom that has such a
    partner (a bond now, made or found) to group ID: the rest of the group are the packing's
-   rattlers, which no bond holds. */
+   rattlers, which no bond holds. `diameter D` stops, before any bond is made, if the group's
+   mean diameter is more than 10 % from D: the deck's D that sets the stiffnesses (Eqs. 11-12)
+   and a layer's depth must be the packing's. */
 
 #include "create_ice_bonds.h"
 
@@ -58,11 +60,38 @@ void CreateIceBonds::check_reach(int groupbit, double tol)
   }
 }
 
+// With `diameter D`: the group's mean diameter 2 sum(r_i)/N within 10 % of D, or stop naming both.
+void CreateIceBonds::check_diameter(int groupbit, double D)
+{
+  double local[2] = {0.0, 0.0}, all[2];
+  for (int i = 0; i < atom->nlocal; i++)
+    if (atom->mask[i] & groupbit) local[0] += 2.0 * atom->radius[i], local[1] += 1.0;
+  MPI_Allreduce(local, all, 2, MPI_DOUBLE, MPI_SUM, world);
+  if (all[1] == 0.0) return;   // an empty group has no diameter to compare (and gets no bonds)
+  const double mean = all[0] / all[1];
+  if (std::fabs(mean / D - 1.0) <= MAX_DIAMETER_GAP) return;
+  char str[512];
+  snprintf(str, sizeof(str), "create_ice_bonds: the group's spheres have a mean diameter of %g m, %+.0f %% from "
+           "'diameter %g' (the deck's D: it sets the stiffnesses K^n = E D, k^n = E/D of Eqs. 11-12 and a layer's "
+           "depth; within 10 %% allowed): run the deck with -var D %.3g, or a packing made for D", mean,
+           100.0 * (mean / D - 1.0), D, mean);
+  error->all(FLERR, str);
+}
+
 void CreateIceBonds::command(int narg, char **arg)
 {
-  if (narg != 3 && !(narg == 5 && strcmp(arg[3], "bonded") == 0))
-    error->all(FLERR, "Illegal create_ice_bonds command: expected 'create_ice_bonds group-ID btype tol "
-               "[bonded group-ID]'");
+  const char *usage = "Illegal create_ice_bonds command: expected 'create_ice_bonds group-ID btype tol "
+                      "[bonded group-ID] [diameter D]'";
+  if (narg < 3 || narg % 2 == 0) error->all(FLERR, usage);
+  const char *bonded_id = NULL;
+  double diameter = 0.0;
+  for (int iarg = 3; iarg < narg; iarg += 2) {
+    if (strcmp(arg[iarg], "bonded") == 0 && !bonded_id) bonded_id = arg[iarg + 1];
+    else if (strcmp(arg[iarg], "diameter") == 0 && diameter == 0.0) {
+      diameter = ice_number(error, "create_ice_bonds", "diameter", arg[iarg + 1]);
+      if (diameter <= 0.0) error->all(FLERR, "Illegal create_ice_bonds command: diameter must be > 0 [m]");
+    } else error->all(FLERR, usage);
+  }
   const int igroup = group->find(arg[0]);
   if (igroup < 0) {
     char str[256];
@@ -88,16 +117,17 @@ void CreateIceBonds::command(int narg, char **arg)
                "takes the whole bond list): use bond_style ice alone");
   if (!bond) error->all(FLERR, "Illegal create_ice_bonds command: define 'bond_style ice' first");
   if (!force->pair) error->all(FLERR, "Illegal create_ice_bonds command: define a pair style first");
+  if (diameter > 0.0) check_diameter(groupbit, diameter);
   int bondedbit = 0;   // keyword bonded: the group (made if new, as the group command makes one) of bonded atoms
-  if (narg == 5) {
-    if (strcmp(arg[4], "all") == 0) error->all(FLERR, "Illegal create_ice_bonds command: bonded group-ID cannot be 'all'");
-    char *empty[4] = {arg[4], (char *) "subtract", (char *) "all", (char *) "all"};   // adds no atom
+  if (bonded_id) {
+    if (strcmp(bonded_id, "all") == 0) error->all(FLERR, "Illegal create_ice_bonds command: bonded group-ID cannot be 'all'");
+    char *empty[4] = {(char *) bonded_id, (char *) "subtract", (char *) "all", (char *) "all"};   // adds no atom
     FILE *to_screen = screen, *to_log = logfile;   // its "0 atoms in group" would mislead: the count follows below
     screen = logfile = NULL;
     group->assign(4, empty);
     screen = to_screen;
     logfile = to_log;
-    bondedbit = group->bitmask[group->find(arg[4])];
+    bondedbit = group->bitmask[group->find(bonded_id)];
   }
 
   // an occasional full neighbor list, as delete_atoms overlap builds one
@@ -179,7 +209,7 @@ void CreateIceBonds::command(int narg, char **arg)
     if (logfile) fputs(str, logfile);
     if (bondedbit) {
       snprintf(str, sizeof(str), "create_ice_bonds: %lld of the group's %lld atoms bonded (group %s), %lld without a "
-               "bond\n", (long long) nbonded, (long long) ngroup, arg[4],
+               "bond\n", (long long) nbonded, (long long) ngroup, bonded_id,
                (long long) (ngroup - nbonded));
       if (screen) fputs(str, screen);
       if (logfile) fputs(str, logfile);

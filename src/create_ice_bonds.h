@@ -20,7 +20,9 @@ class CreateIceBonds : protected Pointers {
   void command(int, char **);
 
  private:
+  static constexpr double MAX_DIAMETER_GAP = 0.1;   // keyword diameter: the mean within 10 % of D
   void check_reach(int groupbit, double tol);
+  void check_diameter(int groupbit, double D);
 };
 
 }
@@ -38,6 +40,11 @@ E: Illegal create_ice_bonds command: tol T reaches beyond the neighbor lists ...
 
 A gap of tol x radius must lie within the neighbor cutoff (pair cutoff + skin) for the pair to
 be found; lower tol or raise the skin.
+
+E: create_ice_bonds: the group's spheres have a mean diameter of ... from 'diameter D'
+
+The deck's D (the stiffnesses of Eqs. 11-12, a layer's depth) is not the packing's mean
+diameter: give the deck -var D with the packing's, or make the packing for D.
 
 E: create_ice_bonds: atom N would get more than M bonds
 

@@ -58,8 +58,16 @@ CASES = [
      "give the data file's header 'N extra bond per atom' with N >= 1"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds nobody 1 0.01", "group 'nobody' does not exist"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 2.5", "tol must lie in [0, 1]"),
-    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 bonded", "'create_ice_bonds group-ID btype tol [bonded group-ID]'"),
-    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 group floe", "'create_ice_bonds group-ID btype tol [bonded group-ID]'"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 bonded", "'create_ice_bonds group-ID btype tol [bonded group-ID] [diameter D]'"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 group floe", "'create_ice_bonds group-ID btype tol [bonded group-ID] [diameter D]'"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 diameter 0.1 diameter 0.1", "[bonded group-ID] [diameter D]'"),
+    # the deck's D (stiffnesses, a layer's depth) against the packing's spheres (0.1 m here)
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 diameter 0.2",
+     "mean diameter of 0.1 m, -50 % from 'diameter 0.2'"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 bonded floe diameter 0.089",
+     "mean diameter of 0.1 m, +12 % from 'diameter 0.089'"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 diameter 0", "diameter must be > 0 [m]"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 diameter wide", "'diameter' must be a finite number"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 bonded all", "bonded group-ID cannot be 'all'"),
     # gaps beyond the neighbor lists' reach (2 r + skin 0.01 m = 0.11 m here) cannot be found
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.5", "the largest tol they reach is 0.2"),
