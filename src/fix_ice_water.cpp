@@ -2,6 +2,7 @@
 
    fix ID group ice/water H rho_w [gravity g] [columns N|auto] [thickness W] [reference FIXID]
                                   [tolerance t] [start travelling|standing A k omega T | start modes FILE T]
+                                  [riders GROUP]
 
    The floe (x along it, periodic with length L; y up) is cut into N columns of width L/N by
    the atoms' reference x (their x when the water was at rest, kept by a fix store/state), so a
@@ -16,6 +17,19 @@
    each step, with every other force already in f (so the fix belongs after the force fixes),
    which makes the velocity-Verlet step that of the floe with the water's mass added: the
    energy ice + water is conserved but for the integration error.
+
+   Buoyancy acts on each atom's own displacement u_i = y_i - y_ref,i: G W_c^2 / 2 is the column
+   form of the hydrostatic energy sum_i kappa_i u_i^2 / 2, kappa_i = G m_i / M_c (each atom's
+   share of the column's waterplane), which is larger by sum_i kappa_i (u_i - W_c)^2 / 2. That
+   part, which sums to no force on a column, pulls each atom toward its column's displacement:
+   f_y,i -= kappa_i (u_i - W_c). In an intact floe u_i - W_c is the floe's slope across the
+   column (its force 1e-8 of the bonds'); a piece that has left its column's mean, a sphere or
+   a fragment freed by breaks, floats back as a body on water does (kappa_i / m_i = rho_w g /
+   (M_c / S), the heave of the floe's mass per area). 'riders GROUP': the atoms of GROUP outside
+   the fix's group (a packing's rattlers, which no bond holds and which the water does not
+   carry) float by the same spring toward their column's W_c, kappa_r = G m_r / M_c, its
+   reaction spread over the column by mass, so that it adds no vertical force and its energy
+   sum_r kappa_r (u_r - W_c)^2 / 2 is the water's: a rattler that leaves the floe floats too.
 
    'start': for the first T seconds the columns' mean displacements are driven along
        W_c(s) = A r(s) cos(k x_c - omega (s - T))   (standing: A r(s) cos(k x_c)),
@@ -70,12 +84,12 @@ int smooth_size(int n)
 
 FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), gravity(9.81), thickness(0.0), tolerance(1e-12), ncolumns_asked(0), start_T(0.0),
-  origin(update->ntimestep), id_ref(NULL), own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), nlocated(0), located_build(-1), iterations(0), energy_step(-1)
+  origin(update->ntimestep), id_ref(NULL), own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), rider_group(0), rider_bit(0), nlocated(0), located_build(-1), iterations(0), energy_step(-1)
 {
   if (narg < 5)
     error->all(FLERR, "Illegal fix ice/water command: expected 'fix ID group ice/water H rho_w [gravity g] "
                "[columns N|auto] [thickness W] [reference FIXID] [tolerance t] [start travelling|standing A k "
-               "omega T | start modes FILE T]'");
+               "omega T | start modes FILE T] [riders GROUP]'");
   depth = ice_number(error, CMD, "H", arg[3]);
   density = ice_number(error, CMD, "rho_w", arg[4]);
   if (depth <= 0.0 || density <= 0.0)
@@ -84,8 +98,8 @@ FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
   for (int iarg = 5; iarg < narg; iarg += 2) {
     const char *key = arg[iarg];
     if (strcmp(key, "gravity") && strcmp(key, "columns") && strcmp(key, "thickness") && strcmp(key, "reference") &&
-        strcmp(key, "tolerance") && strcmp(key, "start"))
-      ice_unknown_keyword(error, CMD, key, "gravity, columns, thickness, reference, tolerance, start");
+        strcmp(key, "tolerance") && strcmp(key, "start") && strcmp(key, "riders"))
+      ice_unknown_keyword(error, CMD, key, "gravity, columns, thickness, reference, tolerance, start, riders");
     ice_need_value(error, CMD, iarg, narg, arg);
     const char *value = arg[iarg + 1];
     if (!strcmp(key, "start") && !strcmp(value, "modes")) {
@@ -123,6 +137,12 @@ FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
     } else if (!strcmp(key, "thickness")) {
       thickness = ice_number(error, CMD, "thickness", value);
       if (thickness <= 0.0) error->all(FLERR, "Illegal fix ice/water command: 'thickness' must be > 0");
+    } else if (!strcmp(key, "riders")) {
+      rider_group = group->find(value);
+      if (rider_group < 0)
+        error->all(FLERR, ("Illegal fix ice/water command: riders group '" + std::string(value) + "' does not exist")
+                   .c_str());
+      rider_bit = group->bitmask[rider_group];   // its atoms outside the fix's group ride (is_rider)
     } else if (!strcmp(key, "tolerance")) {
       tolerance = ice_number(error, CMD, "tolerance", value);
       if (tolerance <= 0.0 || tolerance >= 1e-3)
@@ -167,7 +187,8 @@ void FixIceWater::post_create()
 {
   if (!own_ref || modify->find_fix(id_ref) >= 0) return;
   char zero[] = "0", xs[] = "x", ys[] = "y", store[] = "store/state";
-  char *rarg[6] = {id_ref, group->names[igroup], store, zero, xs, ys};
+  char all[] = "all";   // with riders the reference holds theirs too
+  char *rarg[6] = {id_ref, rider_bit ? all : group->names[igroup], store, zero, xs, ys};
   modify->add_fix(6, rarg);
 }
 
@@ -219,6 +240,10 @@ void FixIceWater::build_columns()
       local[1] += 2.0 * radius[i];
     }
   MPI_Allreduce(local, total, 2, MPI_DOUBLE, MPI_SUM, world);
+  for (int i = 0; i < nlocal; i++)
+    if (is_rider(mask[i]) && !(mask[i] & ref->groupbit))
+      error->one(FLERR, ("Fix ice/water: a rider is not in the group of the reference fix '" + std::string(id_ref) +
+                         "' (give it the riders too, e.g. 'fix ref all store/state 0 x y')").c_str());
   if (total[0] == 0.0) error->all(FLERR, "Fix ice/water: its group has no atoms");
   const int n = ncolumns_asked ? ncolumns_asked : smooth_size(static_cast<int>(domain->xprd / (2.0 * total[1] / total[0])));
   if (n < 2) error->all(FLERR, "Fix ice/water: the floe is shorter than 2 columns of 2 mean diameters; set 'columns'");
@@ -246,8 +271,9 @@ void FixIceWater::build_columns()
       error->all(FLERR, msg);
     }
   columns->set_masses(mass);
-  partial.assign(2 * n, 0.0);
-  sums.assign(2 * n, 0.0);
+  partial.assign(4 * n, 0.0);   // F - G W, the shared columns' F (at most n), W's moments, the riders'
+  sums.assign(4 * n, 0.0);
+  column_W.assign(n, 0.0);
   rhs.assign(n, 0.0);
   column_force.assign(n, 0.0);
   mode_cos.resize(modes.size() * n);
@@ -300,6 +326,7 @@ void FixIceWater::locate_atoms()
     atom_mass[j] = atom->rmass[order[j]];
     atom_yref[j] = xref[order[j]][1];
   }
+  locate_riders();
   // the columns whose atoms lie on more than one rank (their total force is summed in post_force)
   shared.clear();
   if (comm->nprocs > 1) {
@@ -313,6 +340,36 @@ void FixIceWater::locate_atoms()
   located_build = neighbor->ncalls;
 }
 
+// The riders by column (as the group's atoms) and each column's riders' mass over all ranks.
+void FixIceWater::locate_riders()
+{
+  const int nlocal = atom->nlocal, n = columns->size();
+  rstart.assign(n + 1, 0);
+  rorder.clear();
+  column_riders.assign(n, 0.0);
+  if (!rider_bit) return;
+  double **xref = ref->array_atom;
+  int *mask = atom->mask;
+  std::vector<int> column(nlocal, -1);
+  for (int i = 0; i < nlocal; i++)
+    if (is_rider(mask[i])) rstart[(column[i] = column_of(xref[i][0])) + 1]++;
+  for (int c = 0; c < n; c++) rstart[c + 1] += rstart[c];
+  std::vector<int> next(rstart.begin(), rstart.end() - 1);
+  rorder.resize(rstart[n]);
+  for (int i = 0; i < nlocal; i++)
+    if (column[i] >= 0) rorder[next[column[i]]++] = i;
+  rider_mass.resize(rstart[n]);
+  rider_yref.resize(rstart[n]);
+  std::vector<double> mine(n, 0.0);
+  for (int c = 0; c < n; c++)
+    for (int j = rstart[c]; j < rstart[c + 1]; j++) {
+      rider_mass[j] = atom->rmass[rorder[j]];
+      rider_yref[j] = xref[rorder[j]][1];
+      mine[c] += rider_mass[j];
+    }
+  MPI_Allreduce(mine.data(), column_riders.data(), n, MPI_DOUBLE, MPI_SUM, world);
+}
+
 // The columns' sums go to every rank as one message of N + (shared columns) values: per column
 // this rank's part of F - G W (linear in the atoms' sums), then the shared columns' parts of F
 // (where a column is this rank's alone, its F is this rank's sum).
@@ -323,17 +380,26 @@ void FixIceWater::post_force(int)
   const int n = columns->size(), ns = shared.size();
   const double G = columns->stiffness();
   for (int c = 0; c < n; c++) {   // the sums in registers: no chain of stores and loads per column
-    double force = 0.0, moment = 0.0;
+    double force = 0.0, moment = 0.0, riders = 0.0;
     for (int j = start[c]; j < start[c + 1]; j++) {
       force += f[order[j]][1];
       moment += displacement(x, j);
     }
+    for (int j = rstart[c]; j < rstart[c + 1]; j++) riders += rider_displacement(x, j);
     column_force[c] = force;
     partial[c] = force - G * moment / mass[c];   // F - G W
+    partial[n + ns + c] = moment;
+    if (rider_bit) partial[2 * n + ns + c] = riders;
   }
   for (int s = 0; s < ns; s++) partial[n + s] = column_force[shared[s]];
-  MPI_Allreduce(partial.data(), sums.data(), n + ns, MPI_DOUBLE, MPI_SUM, world);
+  const int nsum = (rider_bit ? 3 * n : 2 * n) + ns;
+  MPI_Allreduce(partial.data(), sums.data(), nsum, MPI_DOUBLE, MPI_SUM, world);
   for (int s = 0; s < ns; s++) column_force[shared[s]] = sums[n + s];
+  for (int c = 0; c < n; c++) {
+    column_W[c] = sums[n + ns + c] / mass[c];
+    // the riders' springs' reaction on the column, sum_r kappa_r (u_r - W_c)
+    if (rider_bit) sums[c] += G / mass[c] * (sums[2 * n + ns + c] - column_W[c] * column_riders[c]);
+  }
   if (driving()) {   // the start: the columns' accelerations are prescribed
     driven_accel(accel);
     iterations = 0;
@@ -347,10 +413,13 @@ void FixIceWater::post_force(int)
              "masses differ too much: use fewer columns)", MAX_ITER);
     error->all(FLERR, msg);
   }
-  // each atom's share of its column's water force P_c = M_c a_c - F_c
+  // each atom's share of its column's water force P_c = M_c a_c - F_c (with the riders' reaction R_c:
+  // P_c + R_c, as a_c solves for F_c + R_c) and its spring toward W_c, -kappa_i (u_i - W_c); the riders' springs
   for (int c = 0; c < n; c++) {
-    const double share = accel[c] - column_force[c] / mass[c];
-    for (int j = start[c]; j < start[c + 1]; j++) f[order[j]][1] += atom_mass[j] * share;
+    const double share = accel[c] - column_force[c] / mass[c], g = G / mass[c], W = column_W[c];
+    for (int j = start[c]; j < start[c + 1]; j++)
+      f[order[j]][1] += atom_mass[j] * share - g * (displacement(x, j) - atom_mass[j] * W);
+    for (int j = rstart[c]; j < rstart[c + 1]; j++) f[rorder[j]][1] -= g * (rider_displacement(x, j) - rider_mass[j] * W);
   }
 }
 
@@ -431,26 +500,35 @@ void FixIceWater::energies()
   int *mask = atom->mask;
   const int nlocal = atom->nlocal, n = columns->size();
   // from the atoms as they are (not post_force's grouping, which a command between runs may
-  // have made stale on some ranks only): per column m (y - y_ref) and m v_y
-  std::vector<double> mine(2 * n, 0.0), all(2 * n);
+  // have made stale on some ranks only): per column m u, m v_y, m u^2 (u = y - y_ref) of the
+  // group, and m u, m u^2 of the riders
+  std::vector<double> mine(5 * n, 0.0), all(5 * n);
   double drift = 0.0, drift_all;
   for (int i = 0; i < nlocal; i++) {
-    if (!(mask[i] & groupbit)) continue;
+    const bool carried = mask[i] & groupbit;
+    if (!carried && !is_rider(mask[i])) continue;
     const int c = column_of(xref[i][0]);
-    mine[c] += rmass[i] * (x[i][1] - xref[i][1]);
+    const double mu = rmass[i] * (x[i][1] - xref[i][1]);
+    mine[(carried ? 0 : 3) * n + c] += mu;
+    mine[(carried ? 2 : 4) * n + c] += mu * (x[i][1] - xref[i][1]);
+    if (!carried) continue;
     mine[n + c] += rmass[i] * v[i][1];
     double dx = std::fabs(x[i][0] - xref[i][0]);
     dx = std::fmod(dx, length);
     drift = std::fmax(drift, std::fmin(dx, length - dx));
   }
-  MPI_Allreduce(mine.data(), all.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(mine.data(), all.data(), 5 * n, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&drift, &drift_all, 1, MPI_DOUBLE, MPI_MAX, world);
   std::vector<double> W(n), V(n);
+  double springs = 0.0;   // sum_i kappa_i (u_i - W_c)^2 / 2, kappa_i = G m_i / M_c, group and riders
   for (int c = 0; c < n; c++) {
     W[c] = all[c] / mass[c];
     V[c] = all[n + c] / mass[c];
+    springs += 0.5 * columns->stiffness() / mass[c] *
+               (all[2 * n + c] - mass[c] * W[c] * W[c] + all[4 * n + c] - 2.0 * W[c] * all[3 * n + c] +
+                column_riders[c] * W[c] * W[c]);
   }
-  energy[0] = columns->potential(W);
+  energy[0] = columns->potential(W) + springs;
   energy[1] = columns->kinetic(V);
   energy[2] = drift_all / width;
 }

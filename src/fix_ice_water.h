@@ -55,6 +55,11 @@ class FixIceWater : public Fix {
   std::vector<double> column_force;   // per column: F (this rank's part, then the whole)
   std::vector<int> order, start; // the group's local atoms by column (locate_atoms)
   std::vector<double> atom_mass, atom_yref;   // theirs, in that order
+  int rider_group, rider_bit;    // keyword riders: the group whose other atoms float on the columns (0: none)
+  std::vector<int> rorder, rstart;            // the riders' local atoms by column
+  std::vector<double> rider_mass, rider_yref; // theirs, in that order
+  std::vector<double> column_riders;          // per column: the riders' mass (all ranks)
+  std::vector<double> column_W;               // per column: W_c (post_force)
   std::vector<int> shared;       // the columns with atoms on more than one rank
   int nlocated;                  // atom->nlocal then
   bigint located_build;          // neighbor->ncalls then
@@ -64,7 +69,10 @@ class FixIceWater : public Fix {
 
   int column_of(double xref) const;
   void locate_atoms();
+  void locate_riders();
   double displacement(double **x, int j) const { return atom_mass[j] * (x[order[j]][1] - atom_yref[j]); }   // m (y - y_ref)
+  bool is_rider(int mask) const { return (mask & rider_bit) && !(mask & groupbit); }
+  double rider_displacement(double **x, int j) const { return rider_mass[j] * (x[rorder[j]][1] - rider_yref[j]); }
   bool driving() const;
   void read_modes(const char *file);
   void driven_accel(std::vector<double> &a) const;

@@ -36,6 +36,12 @@ dispersion: issue #16's check 2 by scripts/free-wave-check --k 0.36 (coarse sphe
         so does the standing start's well excited shape). The same check with the rattlers
         in the water (before they were left dry) missed by +3.2 and +2.9 %: a rattler given the
         water's pressure by mass share, with no bond to hold it, swings against the floe.
+riders: a flat floe at rest with its rattlers lifted 2 m (tests/decks/riders.in): with 'riders all'
+        each feels f_y = -kappa_r 2 m, kappa_r = G m_r / M_c (G = rho_w g S; the column's bonded
+        mass M_c, the rattlers and the columns from the data file with numpy), to 1e-9, the water
+        holds their spring energy kappa_r (2 m)^2 / 2, and they fall back; with no atom outside
+        the fix's group among the riders ('riders floe') no force acts on them (they would stay up: the defect of a floe whose pieces left it for good);
+        a riders group that does not exist stops the fix with its name.
 restart: the free wave to tau = 1 with a restart file at its end, continued one frame by
         tests/decks/free_resume.in: the ice's and the water's energy at the end equal those of the
         uninterrupted run to tau = 2 to 1e-12 (the continued run is the uninterrupted one to the
@@ -72,6 +78,42 @@ if mode == "still":
     rc, out = lmp.run(deck, {"specimen": spec, "steps": 10}, check=False)
     lmp.check(rc != 0 and "reference 'ref' must hold the positions at rest" in out,
               "a refreshing reference stops: " + (out.strip().splitlines() or [""])[-1][-160:])
+    sys.exit(0)
+
+if mode == "riders":
+    # a rattler (no bond) lifted 2 m above the floe: pulled back by its column's hydrostatic spring
+    spec = lmp.make_packing(os.path.join(OUT, "still.data"), 2.5, 1.0, 4)
+    lines = open(spec).read().splitlines()
+    atoms = np.array([[float(v) for v in l.split()[2:7]] for l in lines[lines.index("Atoms") + 2:] if l.strip()])
+    L = lmp.data_box(spec)[0]
+    dx = atoms[:, None, 0] - atoms[None, :, 0]
+    dx -= L * np.round(dx / L)
+    gap = np.hypot(dx, atoms[:, None, 1] - atoms[None, :, 1]) - (atoms[:, None, 3] + atoms[None, :, 3]) / 2
+    near = gap <= 0.01 * np.minimum(atoms[:, None, 3], atoms[None, :, 3]) / 2
+    np.fill_diagonal(near, False)
+    bonded = near.any(axis=1)
+    mass = atoms[:, 4] * math.pi / 6 * atoms[:, 3] ** 3
+    column = np.floor(atoms[:, 0] / (L / 10)).astype(int) % 10   # make-packing's box starts at x = 0
+    M = np.bincount(column[bonded], weights=mass[bonded], minlength=10)
+    G = 1025.0 * 9.81 * (L / 10) * 0.1   # rho_w g S, S = L/N x D
+    kappa = G * mass[~bonded] / M[column[~bonded]]
+    lmp.check((~bonded).sum() > 0, "the packing has %d rattlers" % (~bonded).sum())
+    _, text = lmp.run("tests/decks/riders.in", {"specimen": spec})
+    rows = lmp.thermo(text)
+    f0, e0 = rows[0]["fr"], rows[0]["water[1]"]
+    lmp.check(abs(f0 / (-2.0 * kappa.sum()) - 1) < 1e-9 and abs(e0 / (0.5 * 4.0 * kappa.sum()) - 1) < 1e-6,
+              "lifted 2 m: the rattlers' force %.6g N against -kappa 2 m = %.6g N (kappa = G m_r / M_c from the data "
+              "file), the water's spring energy %.6g J against %.6g J" % (f0, -2 * kappa.sum(), e0, 2 * kappa.sum()))
+    top = max(r["ymax"] for r in rows)
+    lmp.check(rows[-1]["ymax"] < top, "they fall back: highest %.4f m at the start, %.4f m after 4000 steps"
+              % (top, rows[-1]["ymax"]))
+    _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "riders": "riders floe"})   # none outside floe
+    rows = lmp.thermo(text)
+    lmp.check(rows[0]["fr"] == 0 and rows[-1]["ymax"] == rows[0]["ymax"],
+              "with no rider outside the fix's group ('riders floe') nothing holds them: force %g N, height %.4f m throughout" % (rows[0]["fr"],
+                                                                                          rows[-1]["ymax"]))
+    rc, out = lmp.run("tests/decks/riders.in", {"specimen": spec, "riders": "riders nobody"}, check=False)
+    lmp.check(rc != 0 and "riders group 'nobody' does not exist" in out, "a riders group that does not exist stops")
     sys.exit(0)
 
 if mode == "dispersion":
@@ -140,7 +182,7 @@ elif mode == "energy":
     drift_wet = np.abs(wet[:, 3] - wet[0, 3]).max() / wet[0, 3]
     drift_dry = np.abs(dry[:, 3] - dry[0, 3]).max() / dry[0, 3]
     log = open(os.path.join(OUT, "wet", "log.liggghts")).read()
-    share = max(r["water"] / (r["Emech"] + r["water"]) for r in lmp.thermo(log) if "water" in r)
+    share = max(r["water"] / (r["Emech"] + r["water"]) for r in lmp.thermo(log) if r.get("water", 0) > 0)
     lmp.check(share > 0.3, "the water holds up to %.2f of the wave's energy" % share)
     lmp.check(drift_dry < 5e-3 and drift_wet < 5e-3,
               "ice + water drift %.3g of their energy over 10 periods, the dry floe %.3g (both < 5e-3)"
@@ -204,4 +246,4 @@ elif mode == "restart":
               "restart: ice %.12e J (+ contacts %.2e), water %.12e J against the whole run's %.12e, %.12e J"
               % (e_res, c_whole, w_res, e_whole, w_whole))
 else:
-    sys.exit("usage: test_free_wave.py still|ranks|energy|sea|restart")
+    sys.exit("usage: test_free_wave.py still|ranks|energy|sea|restart|riders|dispersion")
