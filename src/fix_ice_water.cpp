@@ -23,9 +23,9 @@
    share of the column's waterplane), which is larger by sum_i kappa_i (u_i - W_c)^2 / 2. That
    part, which sums to no force on a column, pulls each atom toward its column's displacement:
    f_y,i -= kappa_i (u_i - W_c). In an intact floe u_i - W_c is the floe's slope across the
-   column (its force 1e-8 of the bonds'); a piece that has left its column's mean, a sphere or
-   a fragment freed by breaks, floats back as a body on water does (kappa_i / m_i = rho_w g /
-   (M_c / S), the heave of the floe's mass per area). 'riders GROUP': the atoms of GROUP outside
+   column (about 0.05 N a sphere in Case 1-1, against the bonds' 10^3-10^4 N); a piece that has
+   left its column's mean, a sphere or a fragment freed by breaks, floats back as a body on
+   water does (kappa_i / m_i = rho_w g / (M_c / S), the heave of the floe's mass per area). 'riders GROUP': the atoms of GROUP outside
    the fix's group (a packing's rattlers, which no bond holds and which the water does not
    carry) float by the same spring toward their column's W_c, kappa_r = G m_r / M_c, its
    reaction spread over the column by mass, so that it adds no vertical force and its energy
