@@ -25,11 +25,12 @@
    f_y,i -= kappa_i (u_i - W_c). In an intact floe u_i - W_c is the floe's slope across the
    column (about 0.05 N a sphere in Case 1-1, against the bonds' 10^3-10^4 N); a piece that has
    left its column's mean, a sphere or a fragment freed by breaks, floats back as a body on
-   water does (kappa_i / m_i = rho_w g / (M_c / S), the heave of the floe's mass per area). 'riders GROUP': the atoms of GROUP outside
-   the fix's group (a packing's rattlers, which no bond holds and which the water does not
-   carry) float by the same spring toward their column's W_c, kappa_r = G m_r / M_c, its
-   reaction spread over the column by mass, so that it adds no vertical force and its energy
-   sum_r kappa_r (u_r - W_c)^2 / 2 is the water's: a rattler that leaves the floe floats too.
+   water does (kappa_i / m_i = rho_w g / (M_c / S), the heave of the floe's mass per area).
+   'riders GROUP': the atoms of GROUP outside the fix's group (a packing's rattlers, which no bond
+   holds and which the water does not carry) float by the same spring toward their column's W_c,
+   kappa_r = G m_r / M_c, its reaction spread over the column by mass, so that it adds no
+   vertical force and its energy sum_r kappa_r (u_r - W_c)^2 / 2 is the water's: a rattler that
+   leaves the floe floats too.
 
    'start': for the first T seconds the columns' mean displacements are driven along
        W_c(s) = A r(s) cos(k x_c - omega (s - T))   (standing: A r(s) cos(k x_c)),
@@ -307,26 +308,15 @@ void FixIceWater::locate_atoms()
                  "atoms without reneighboring?)");
     return;
   }
-  double **xref = ref->array_atom;
-  int *mask = atom->mask;
-  std::vector<int> column(nlocal);   // -1: not in the group
-  start.assign(n + 1, 0);
-  for (int i = 0; i < nlocal; i++) {
-    column[i] = (mask[i] & groupbit) ? column_of(xref[i][0]) : -1;
-    if (column[i] >= 0) start[column[i] + 1]++;
+  bin_atoms(false, start, order, atom_mass, atom_yref);
+  bin_atoms(true, rstart, rorder, rider_mass, rider_yref);
+  column_riders.assign(n, 0.0);   // each column's riders' mass, over the ranks
+  if (rider_bit) {
+    std::vector<double> mine(n, 0.0);
+    for (int c = 0; c < n; c++)
+      for (int j = rstart[c]; j < rstart[c + 1]; j++) mine[c] += rider_mass[j];
+    MPI_Allreduce(mine.data(), column_riders.data(), n, MPI_DOUBLE, MPI_SUM, world);
   }
-  for (int c = 0; c < n; c++) start[c + 1] += start[c];
-  std::vector<int> next(start.begin(), start.end() - 1);
-  order.resize(start[n]);
-  for (int i = 0; i < nlocal; i++)
-    if (column[i] >= 0) order[next[column[i]]++] = i;
-  atom_mass.resize(start[n]);
-  atom_yref.resize(start[n]);
-  for (int j = 0; j < start[n]; j++) {
-    atom_mass[j] = atom->rmass[order[j]];
-    atom_yref[j] = xref[order[j]][1];
-  }
-  locate_riders();
   // the columns whose atoms lie on more than one rank (their total force is summed in post_force)
   shared.clear();
   if (comm->nprocs > 1) {
@@ -340,39 +330,35 @@ void FixIceWater::locate_atoms()
   located_build = neighbor->ncalls;
 }
 
-// The riders by column (as the group's atoms) and each column's riders' mass over all ranks.
-void FixIceWater::locate_riders()
+// The local atoms of the group (riders: the riders outside it) by column: those of column c are
+// list[first[c]] .. list[first[c+1]-1], in increasing index, with their masses and reference y.
+void FixIceWater::bin_atoms(bool riders, std::vector<int> &first, std::vector<int> &list, std::vector<double> &m,
+                            std::vector<double> &yref) const
 {
   const int nlocal = atom->nlocal, n = columns->size();
-  rstart.assign(n + 1, 0);
-  rorder.clear();
-  column_riders.assign(n, 0.0);
-  if (!rider_bit) return;
   double **xref = ref->array_atom;
   int *mask = atom->mask;
-  std::vector<int> column(nlocal, -1);
+  std::vector<int> column(nlocal, -1);   // -1: not binned
+  first.assign(n + 1, 0);
   for (int i = 0; i < nlocal; i++)
-    if (is_rider(mask[i])) rstart[(column[i] = column_of(xref[i][0])) + 1]++;
-  for (int c = 0; c < n; c++) rstart[c + 1] += rstart[c];
-  std::vector<int> next(rstart.begin(), rstart.end() - 1);
-  rorder.resize(rstart[n]);
+    if (riders ? is_rider(mask[i]) : (mask[i] & groupbit) != 0) first[(column[i] = column_of(xref[i][0])) + 1]++;
+  for (int c = 0; c < n; c++) first[c + 1] += first[c];
+  std::vector<int> next(first.begin(), first.end() - 1);
+  list.resize(first[n]);
   for (int i = 0; i < nlocal; i++)
-    if (column[i] >= 0) rorder[next[column[i]]++] = i;
-  rider_mass.resize(rstart[n]);
-  rider_yref.resize(rstart[n]);
-  std::vector<double> mine(n, 0.0);
-  for (int c = 0; c < n; c++)
-    for (int j = rstart[c]; j < rstart[c + 1]; j++) {
-      rider_mass[j] = atom->rmass[rorder[j]];
-      rider_yref[j] = xref[rorder[j]][1];
-      mine[c] += rider_mass[j];
-    }
-  MPI_Allreduce(mine.data(), column_riders.data(), n, MPI_DOUBLE, MPI_SUM, world);
+    if (column[i] >= 0) list[next[column[i]]++] = i;
+  m.resize(first[n]);
+  yref.resize(first[n]);
+  for (int j = 0; j < first[n]; j++) {
+    m[j] = atom->rmass[list[j]];
+    yref[j] = xref[list[j]][1];
+  }
 }
 
-// The columns' sums go to every rank as one message of N + (shared columns) values: per column
-// this rank's part of F - G W (linear in the atoms' sums), then the shared columns' parts of F
-// (where a column is this rank's alone, its F is this rank's sum).
+// The columns' sums go to every rank as one message of 2N + (shared columns) values (3N + ... with
+// riders): per column this rank's part of F - G W (linear in the atoms' sums), the shared columns'
+// parts of F (where a column is this rank's alone, its F is this rank's sum), the parts of
+// sum m u (W_c for the springs) and of the riders' sum m u (their springs' reaction, which joins F).
 void FixIceWater::post_force(int)
 {
   locate_atoms();

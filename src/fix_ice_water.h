@@ -69,7 +69,8 @@ class FixIceWater : public Fix {
 
   int column_of(double xref) const;
   void locate_atoms();
-  void locate_riders();
+  void bin_atoms(bool riders, std::vector<int> &first, std::vector<int> &list, std::vector<double> &m,
+                 std::vector<double> &yref) const;
   double displacement(double **x, int j) const { return atom_mass[j] * (x[order[j]][1] - atom_yref[j]); }   // m (y - y_ref)
   bool is_rider(int mask) const { return (mask & rider_bit) && !(mask & groupbit); }
   double rider_displacement(double **x, int j) const { return rider_mass[j] * (x[rorder[j]][1] - rider_yref[j]); }
