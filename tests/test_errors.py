@@ -120,7 +120,7 @@ CASES = [
     ("compute nb all ice/bonds", "fix w all ice/water 0 1025", "the depth H and the density rho_w must be > 0"),
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025 columns 1", "'columns' must be an integer >= 2 or 'auto'"),
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025 tide 2",
-     "unknown keyword 'tide' (allowed: gravity, columns, thickness, reference, tolerance, start)"),
+     "unknown keyword 'tide' (allowed: gravity, columns, thickness, reference, tolerance, start, riders)"),
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025 start sloshing 1 0.3 20 0.1",
      "'start' takes travelling, standing or modes, got 'sloshing'"),
     ("compute nb all ice/bonds", "fix w all ice/water 100 1025 start standing 1 0.3 20",
