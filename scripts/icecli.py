@@ -317,13 +317,26 @@ _children, _children_lock = set(), threading.Lock()
 _stopping = threading.Event()
 
 
+# main()'s handler defers an interruption that comes while the main thread makes a child: raised
+# inside Popen after the fork, it would leave a child that nothing stops
+_making = {"now": False, "deferred": False}
+
+
 def _started(cmd, **kw):
-    """A registered child (subprocess.Popen), or KeyboardInterrupt once stop_children() has run."""
+    """A registered child (subprocess.Popen), or KeyboardInterrupt once stop_children() has run
+    (or an interruption came while the main thread made it: main() then stops it)."""
+    main_thread = threading.current_thread() is threading.main_thread()
     with _children_lock:
         if _stopping.is_set():
             raise KeyboardInterrupt
-        p = subprocess.Popen(cmd, **kw)
-        _children.add(p)
+        _making["now"] = main_thread
+        try:
+            p = subprocess.Popen(cmd, **kw)
+            _children.add(p)
+        finally:
+            _making["now"] = False
+    if main_thread and _making["deferred"]:
+        raise KeyboardInterrupt
     return p
 
 
@@ -413,12 +426,16 @@ def main(fn):
     'PROG: FILE: why' (exit 1), a closed pipe (| head) quietly; never a traceback for these."""
     def interrupt(signum, frame):
         _stopping.set()   # from here on no child starts (a thread's next run among them)
+        if _making["now"]:   # raised when the child is registered (_started)
+            _making["deferred"] = True
+            return
         raise KeyboardInterrupt
     for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
         signal.signal(s, interrupt)
     try:
         fn()
     except KeyboardInterrupt:
+        stop_children()   # any child the interruption left registered (e.g. one made just before it)
         fail("interrupted", 130)
     except BrokenPipeError:
         with contextlib.suppress(OSError):

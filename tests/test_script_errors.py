@@ -10,7 +10,8 @@ and a result is trusted only if the run that wrote it finished:
     no file; run-wave writes no result; run-table stops likewise if its table is a folder;
   - a killed rerun: run-wave killed mid-run (the whole process group, SIGKILL) leaves no
     result.json beside its outputs, and run-table --collect does not table it (nor a corrupt
-    or truncated result.json), naming the cases; SIGTERM to run-wave stops its engine too, to
+    or truncated result.json), naming the cases; a SIGTERM that comes while a script makes a
+    child (inside Popen) stops the child too; SIGTERM to run-wave stops its engine too, to
     toughness --jobs 2 its two engines, starting none of its queued tests, to free-wave-check its
     running engines at once (within 3 s; before, they ran to their end), to run-table --jobs 2
     its two cases; Ctrl-C to run-table's process group starts none of its queued cases;
@@ -404,6 +405,22 @@ check(rc == 1 and one_line(out, "run-table: cannot write %s/table_coarse.txt: Is
       "run-table whose table is a folder: 'cannot write .../table_coarse.txt: Is a directory', exit 1"
       + ("" if rc == 1 else "\n  got exit %s:\n%s" % (rc, out[-1500:])))
 os.rmdir(os.path.join(R, "table_coarse.txt"))
+# an interruption that comes while the main thread makes a child (inside Popen, after the fork):
+# the child is registered first and then stopped, not left running behind the script
+race = subprocess.run(["/usr/bin/python3", "-c", "import os, signal, subprocess, sys; sys.path.insert(0, %r); import icecli as ic\n"
+                       "made = subprocess.Popen\n"
+                       "def popen(*a, **k):\n    p = made(*a, **k); print(p.pid, flush=True)\n"
+                       "    os.kill(os.getpid(), signal.SIGTERM); return p\n"
+                       "subprocess.Popen = popen\nic.main(lambda: ic.call(['sleep', '30']))" % SCRIPTS],
+                      stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=60)
+child = int(race.stdout.split()[0]) if race.stdout.split() and race.stdout.split()[0].isdigit() else None
+running_pid = lambda pid: os.path.exists("/proc/%d" % pid) and open("/proc/%d/stat" % pid).read().split()[2] != "Z"
+alive = child is not None and not wait_for(lambda: not running_pid(child), 3)
+check(race.returncode == 130 and child is not None and not alive,
+      "SIGTERM while a script makes its child (inside Popen): exit 130 and the child stopped (%s)"
+      % ("gone" if not alive else "still running: pid %s" % child))
+if alive:
+    os.kill(child, signal.SIGKILL)
 term = start("run-wave", "2-1", "--tau-end", 20, "--out", RUN["2-1"], *RW)
 going = wait_for(lambda: engines(RUN["2-1"]) and os.path.exists(alpha) and os.path.getsize(alpha) > 200, 30)
 out, _, gone = interrupt(term, lambda: engines(RUN["2-1"]))   # run-wave alone
