@@ -13,15 +13,15 @@ ranks:  an elastic free wave (1 mm, k2 = 0.6 1/m, no friction) on 1 and 2 ranks:
 energy: the same wave over 10 periods with the water (rho_w = 1025) and without (rho_w = 1e-6):
         the water's energy exchanges with the ice's (it holds more than a third of it at times),
         and the total ice + water drifts within the dry floe's bound, 0.5 % over 10 periods (the
-        contacts' and the time step's drift; measured 3.6e-5 wet, 1.4e-4 dry). The two drifts are
+        contacts' and the time step's drift; measured 7.0e-5 wet, 1.9e-4 dry). The two drifts are
         not compared more closely: each moves by 2x with the runs' last bits; the water's own
         conservation, 1e-5 over 20 periods, is in tests/unit/test_ice_water_columns.cpp.
         Issue #16's check 3, 1e-5 over 10 periods: (a) the wave on water with the contact springs
         at 1e-6 of the seed's (tests/decks/no_contacts.in) at the decks' step (9.2e-6 measured):
         the bonds, the water's implicit added mass and the time step conserve it; (b) the seed's
-        contact law at a quarter of the decks' step, 3.1e-6 s (6.9e-6 measured), and its drift
-        smaller than at the decks' step by more than 2 times (5.2 measured): what the seed's
-        contacts add at the decks' step (3.6e-5) is their switch at the bonded pairs' rest length
+        contact law at a quarter of the decks' step, 3.1e-6 s (6.3e-6 measured), and its drift
+        smaller than at the decks' step by more than 2 times (11 measured): what the seed's
+        contacts add at the decks' step (7.0e-5) is their switch at the bonded pairs' rest length
         and falls about as dt (docs/wave-cases.md, "Its energy").
 sea:    'start modes FILE' (the irregular sea of scripts/jonswap): a file holding the travelling
         wave's one mode gives the same run as 'start travelling' to round-off; two modes (k2 and
