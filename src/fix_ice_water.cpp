@@ -487,8 +487,8 @@ void FixIceWater::energies()
   const int nlocal = atom->nlocal, n = columns->size();
   // from the atoms as they are (not post_force's grouping, which a command between runs may
   // have made stale on some ranks only): per column m u, m v_y, m u^2 (u = y - y_ref) of the
-  // group, and m u, m u^2 of the riders
-  std::vector<double> mine(5 * n, 0.0), all(5 * n);
+  // group, and m u, m u^2, m of the riders
+  std::vector<double> mine(6 * n, 0.0), all(6 * n);
   double drift = 0.0, drift_all;
   for (int i = 0; i < nlocal; i++) {
     const bool carried = mask[i] & groupbit;
@@ -497,22 +497,27 @@ void FixIceWater::energies()
     const double mu = rmass[i] * (x[i][1] - xref[i][1]);
     mine[(carried ? 0 : 3) * n + c] += mu;
     mine[(carried ? 2 : 4) * n + c] += mu * (x[i][1] - xref[i][1]);
-    if (!carried) continue;
+    if (!carried) {
+      mine[5 * n + c] += rmass[i];
+      continue;
+    }
     mine[n + c] += rmass[i] * v[i][1];
     double dx = std::fabs(x[i][0] - xref[i][0]);
     dx = std::fmod(dx, length);
     drift = std::fmax(drift, std::fmin(dx, length - dx));
   }
-  MPI_Allreduce(mine.data(), all.data(), 5 * n, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(mine.data(), all.data(), 6 * n, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&drift, &drift_all, 1, MPI_DOUBLE, MPI_MAX, world);
   std::vector<double> W(n), V(n);
-  double springs = 0.0;   // sum_i kappa_i (u_i - W_c)^2 / 2, kappa_i = G m_i / M_c, group and riders
+  // sum_i kappa_i (u_i - W_c)^2 / 2, kappa_i = G m_i / M_c, group and riders, from the sums of m u^2,
+  // m u and m (their differences lose about 1e-16 G W^2, far below the energies' other errors)
+  double springs = 0.0;
   for (int c = 0; c < n; c++) {
     W[c] = all[c] / mass[c];
     V[c] = all[n + c] / mass[c];
     springs += 0.5 * columns->stiffness() / mass[c] *
                (all[2 * n + c] - mass[c] * W[c] * W[c] + all[4 * n + c] - 2.0 * W[c] * all[3 * n + c] +
-                column_riders[c] * W[c] * W[c]);
+                all[5 * n + c] * W[c] * W[c]);
   }
   energy[0] = columns->potential(W) + springs;
   energy[1] = columns->kinetic(V);
@@ -542,6 +547,7 @@ void FixIceWater::write_restart(FILE *fp)
 {
   std::vector<double> list = {double(accel.size()), double(origin)};
   list.insert(list.end(), accel.begin(), accel.end());
+  list.push_back(own_ref && rider_bit ? 1.0 : 0.0);   // the own reference holds every atom (riders)
   if (comm->me == 0) ice_restart_write(fp, list.data(), list.size());
 }
 
@@ -552,7 +558,15 @@ void FixIceWater::restart(char *buf)
   if (count < 2) count = 2;
   const double *list = ice_restart_read(buf, count, "Fix ice/water", id, error);
   origin = bigint(list[1]);
-  accel.assign(list + 2, list + count);
+  const int n = int(list[0]);
+  // {N, origin, N accelerations, whether the own reference holds every atom}; files written before
+  // riders end with the accelerations (their reference held the group's atoms only)
+  const bool all_referenced = count == n + 3 && list[n + 2] == 1.0;
+  accel.assign(list + 2, list + 2 + std::min(n, int(count) - 2));
+  if (own_ref && rider_bit && !all_referenced)
+    error->all(FLERR, "Fix ice/water: the restart file's reference fix holds the rest positions of the fix's group "
+               "only (it was written without 'riders'), so the riders have none: continue without 'riders', or "
+               "start the run with them from a data file");
   if (ncolumns_asked && int(accel.size()) != ncolumns_asked)
     error->all(FLERR, "Fix ice/water: the restart file's column count differs from 'columns'");
 }

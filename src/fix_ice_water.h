@@ -55,7 +55,7 @@ class FixIceWater : public Fix {
   std::vector<double> column_force;   // per column: F (this rank's part, then the whole)
   std::vector<int> order, start; // the group's local atoms by column (locate_atoms)
   std::vector<double> atom_mass, atom_yref;   // theirs, in that order
-  int rider_group, rider_bit;    // keyword riders: the group whose other atoms float on the columns (0: none)
+  int rider_group, rider_bit;    // keyword riders: the group whose other atoms float on the columns (bit 0: none)
   std::vector<int> rorder, rstart;            // the riders' local atoms by column
   std::vector<double> rider_mass, rider_yref; // theirs, in that order
   std::vector<double> column_riders;          // per column: the riders' mass (all ranks)

@@ -114,6 +114,13 @@ if mode == "riders":
                                                                                           rows[-1]["ymax"]))
     rc, out = lmp.run("tests/decks/riders.in", {"specimen": spec, "riders": "riders nobody"}, check=False)
     lmp.check(rc != 0 and "riders group 'nobody' does not exist" in out, "a riders group that does not exist stops")
+    # a restart file of a run without riders, continued with them: its reference has no rest position for them
+    restart = os.path.join(OUT, "no_riders.restart")
+    lmp.run("tests/decks/riders.in", {"specimen": spec, "riders": "tolerance 1e-12", "restart": restart})
+    rc, out = lmp.run("tests/decks/riders_resume.in", {"restart": restart}, check=False)
+    lmp.check(rc != 0 and "holds the rest positions of the fix's group only" in out,
+              "a restart file written without riders, continued with 'riders all', stops: "
+              + (out.strip().splitlines() or [""])[-1][-140:])
     sys.exit(0)
 
 if mode == "dispersion":
