@@ -301,9 +301,16 @@ def locked(path):
 
 
 def stop(p, grace=10.0):
-    """Stop a child process (subprocess.Popen): SIGTERM, then SIGKILL after `grace` s."""
+    """Stop a child process (subprocess.Popen): SIGTERM, a second one after 2 s (the engine quits
+    on its first SIGTERM at its next check, which a long setup under load can put off, and at
+    once on a second), then SIGKILL after `grace` s more."""
     if p.poll() is None:
         p.terminate()
+        try:
+            p.wait(2.0)
+            return
+        except subprocess.TimeoutExpired:
+            p.terminate()
         try:
             p.wait(grace)
         except subprocess.TimeoutExpired:
@@ -317,8 +324,9 @@ _children, _children_lock = set(), threading.Lock()
 _stopping = threading.Event()
 
 
-# main()'s handler defers an interruption that comes while the main thread makes a child: raised
-# inside Popen after the fork, it would leave a child that nothing stops
+# main()'s handler marks the first interruption ("deferred": no child starts after it) and defers
+# it while the main thread makes a child: raised inside Popen after the fork, it would leave a
+# child that nothing stops
 _making = {"now": False, "deferred": False}
 
 
@@ -327,12 +335,16 @@ def _started(cmd, **kw):
     (or an interruption came while the main thread made it: main() then stops it)."""
     main_thread = threading.current_thread() is threading.main_thread()
     with _children_lock:
-        if _stopping.is_set():
+        if _stopping.is_set() or _making["deferred"]:
             raise KeyboardInterrupt
         _making["now"] = main_thread
         try:
             p = subprocess.Popen(cmd, **kw)
             _children.add(p)
+        except OSError:
+            if main_thread and _making["deferred"]:
+                raise KeyboardInterrupt   # the interruption came first
+            raise
         finally:
             _making["now"] = False
     if main_thread and _making["deferred"]:
@@ -344,14 +356,16 @@ _INTERRUPTED = {130, -signal.SIGINT, -signal.SIGTERM, -signal.SIGHUP}   # a scri
 
 
 def _ended(p):
-    """Unregister a child; KeyboardInterrupt if stop_children() ran meanwhile or the child was
-    interrupted itself (Ctrl-C or a kill of the process group reaches the children as the script:
-    this thread must not start the next one before the main thread stops them all)."""
-    with _children_lock:
-        _children.discard(p)
+    """Unregister a child that has ended (one still running stays registered, for stop_children);
+    KeyboardInterrupt if stop_children() ran meanwhile or the child was interrupted itself (Ctrl-C
+    or a kill of the process group reaches the children as the script: this thread must not start
+    the next one before the main thread stops them all)."""
+    if p.poll() is not None:
+        with _children_lock:
+            _children.discard(p)
     if p.returncode in _INTERRUPTED:
         stop_children()
-    if _stopping.is_set():
+    if _stopping.is_set() or _making["deferred"]:
         raise KeyboardInterrupt
 
 
@@ -425,11 +439,13 @@ def main(fn):
     an interruption stops with 'PROG: interrupted' (exit 130), an unexpected I/O error with
     'PROG: FILE: why' (exit 1), a closed pipe (| head) quietly; never a traceback for these."""
     def interrupt(signum, frame):
-        _stopping.set()   # from here on no child starts (a thread's next run among them)
-        if _making["now"]:   # raised when the child is registered (_started)
-            _making["deferred"] = True
+        # the first interruption only: a second one (a second Ctrl-C, SIGTERM then SIGHUP) must not
+        # break off the stop of the children, nor wait on a lock the main thread holds
+        if _making["deferred"] or _stopping.is_set():
             return
-        raise KeyboardInterrupt
+        _making["deferred"] = True   # from here on no child starts (_started; a thread's next run among them)
+        if not _making["now"]:   # else raised when the child is registered (_started)
+            raise KeyboardInterrupt
     for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
         signal.signal(s, interrupt)
     try:
@@ -442,6 +458,7 @@ def main(fn):
             os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
         sys.exit(1)
     except OSError as e:
+        stop_children()
         fail("%s%s" % ("%s: " % e.filename if e.filename else "", e.strerror or e))
 
 
