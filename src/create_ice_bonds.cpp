@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <cstring>
 #include <algorithm>
+#include <string>
 #include <vector>
 #include "atom.h"
 #include "bond_ice.h"
@@ -80,17 +81,22 @@ void CreateIceBonds::check_diameter(int groupbit, double D)
 
 void CreateIceBonds::command(int narg, char **arg)
 {
-  const char *usage = "Illegal create_ice_bonds command: expected 'create_ice_bonds group-ID btype tol "
-                      "[bonded group-ID] [diameter D]'";
-  if (narg < 3 || narg % 2 == 0) error->all(FLERR, usage);
+  if (narg < 3)
+    error->all(FLERR, "Illegal create_ice_bonds command: expected 'create_ice_bonds group-ID btype tol "
+               "[bonded group-ID] [diameter D]'");
   const char *bonded_id = NULL;
   double diameter = 0.0;
   for (int iarg = 3; iarg < narg; iarg += 2) {
-    if (strcmp(arg[iarg], "bonded") == 0 && !bonded_id) bonded_id = arg[iarg + 1];
-    else if (strcmp(arg[iarg], "diameter") == 0 && diameter == 0.0) {
+    const char *key = arg[iarg];
+    if (strcmp(key, "bonded") && strcmp(key, "diameter")) ice_unknown_keyword(error, "create_ice_bonds", key, "bonded, diameter");
+    ice_need_value(error, "create_ice_bonds", iarg, narg, arg);
+    if ((key[0] == 'b' && bonded_id) || (key[0] == 'd' && diameter > 0.0))
+      error->all(FLERR, (std::string("Illegal create_ice_bonds command: keyword '") + key + "' given twice").c_str());
+    if (key[0] == 'b') bonded_id = arg[iarg + 1];
+    else {
       diameter = ice_number(error, "create_ice_bonds", "diameter", arg[iarg + 1]);
       if (diameter <= 0.0) error->all(FLERR, "Illegal create_ice_bonds command: diameter must be > 0 [m]");
-    } else error->all(FLERR, usage);
+    }
   }
   const int igroup = group->find(arg[0]);
   if (igroup < 0) {

@@ -58,9 +58,10 @@ CASES = [
      "give the data file's header 'N extra bond per atom' with N >= 1"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds nobody 1 0.01", "group 'nobody' does not exist"),
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 2.5", "tol must lie in [0, 1]"),
-    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 bonded", "'create_ice_bonds group-ID btype tol [bonded group-ID] [diameter D]'"),
-    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 group floe", "'create_ice_bonds group-ID btype tol [bonded group-ID] [diameter D]'"),
-    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 diameter 0.1 diameter 0.1", "[bonded group-ID] [diameter D]'"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1", "'create_ice_bonds group-ID btype tol [bonded group-ID] [diameter D]'"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 bonded", "keyword 'bonded' needs a value"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 group floe", "unknown keyword 'group' (allowed: bonded, diameter)"),
+    ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 diameter 0.1 diameter 0.1", "keyword 'diameter' given twice"),
     # the deck's D (stiffnesses, a layer's depth) against the packing's spheres (0.1 m here)
     ("create_ice_bonds all 1 0.01", "create_ice_bonds all 1 0.01 diameter 0.2",
      "mean diameter of 0.1 m, -50 % from 'diameter 0.2'"),
