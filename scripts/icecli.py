@@ -319,15 +319,13 @@ def stop(p, grace=10.0):
 
 
 # The children of call() and run_child(), which stop_children() stops; once it has, none starts
-# in this process again (every script stops after an interruption or a failure)
+# in this process again (every script stops after an interruption or a failure). "stopping": set
+# by stop_children() or main()'s handler at the first interruption (a plain flag: the handler must
+# not wait on a lock the main thread holds); "making": the main thread is inside Popen, where an
+# interruption raised after the fork would leave a child that nothing stops, so the handler leaves
+# it to _started to raise once the child is registered
 _children, _children_lock = set(), threading.Lock()
-_stopping = threading.Event()
-
-
-# main()'s handler marks the first interruption ("deferred": no child starts after it) and defers
-# it while the main thread makes a child: raised inside Popen after the fork, it would leave a
-# child that nothing stops
-_making = {"now": False, "deferred": False}
+_state = {"stopping": False, "making": False}
 
 
 def _started(cmd, **kw):
@@ -335,19 +333,19 @@ def _started(cmd, **kw):
     (or an interruption came while the main thread made it: main() then stops it)."""
     main_thread = threading.current_thread() is threading.main_thread()
     with _children_lock:
-        if _stopping.is_set() or _making["deferred"]:
+        if _state["stopping"]:
             raise KeyboardInterrupt
-        _making["now"] = main_thread
+        _state["making"] = main_thread
         try:
             p = subprocess.Popen(cmd, **kw)
             _children.add(p)
         except OSError:
-            if main_thread and _making["deferred"]:
+            if _state["stopping"]:
                 raise KeyboardInterrupt   # the interruption came first
             raise
         finally:
-            _making["now"] = False
-    if main_thread and _making["deferred"]:
+            _state["making"] = False
+    if _state["stopping"]:   # an interruption while it was made: raised now that it is registered
         raise KeyboardInterrupt
     return p
 
@@ -365,7 +363,7 @@ def _ended(p):
             _children.discard(p)
     if p.returncode in _INTERRUPTED:
         stop_children()
-    if _stopping.is_set() or _making["deferred"]:
+    if _state["stopping"]:
         raise KeyboardInterrupt
 
 
@@ -402,7 +400,7 @@ def stop_children():
     interruption or a failure, once for the process (parallel() does it; a script with a pool of
     its own calls it before it leaves the pool)."""
     with _children_lock:
-        _stopping.set()
+        _state["stopping"] = True
         running = list(_children)
     for p in running:
         if p.poll() is None:
@@ -441,10 +439,10 @@ def main(fn):
     def interrupt(signum, frame):
         # the first interruption only: a second one (a second Ctrl-C, SIGTERM then SIGHUP) must not
         # break off the stop of the children, nor wait on a lock the main thread holds
-        if _making["deferred"] or _stopping.is_set():
+        if _state["stopping"]:
             return
-        _making["deferred"] = True   # from here on no child starts (_started; a thread's next run among them)
-        if not _making["now"]:   # else raised when the child is registered (_started)
+        _state["stopping"] = True   # from here on no child starts (_started; a thread's next run among them)
+        if not _state["making"]:   # else raised when the child is registered (_started)
             raise KeyboardInterrupt
     for s in (signal.SIGINT, signal.SIGTERM, signal.SIGHUP):
         signal.signal(s, interrupt)

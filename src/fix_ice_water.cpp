@@ -272,11 +272,10 @@ void FixIceWater::build_columns()
       error->all(FLERR, msg);
     }
   columns->set_masses(mass);
-  partial.assign(4 * n, 0.0);   // F - G W, the shared columns' F (at most n), W's moments, the riders'
-  sums.assign(4 * n, 0.0);
+  partial.assign(3 * n, 0.0);   // F, sum m u, the riders' sum m u
+  sums.assign(3 * n, 0.0);
   column_W.assign(n, 0.0);
   rhs.assign(n, 0.0);
-  column_force.assign(n, 0.0);
   mode_cos.resize(modes.size() * n);
   mode_sin.resize(modes.size() * n);
   for (size_t j = 0; j < modes.size(); j++)
@@ -297,7 +296,7 @@ void FixIceWater::setup(int vflag)
 // The group's local atoms by column: those of column c are order[start[c]] .. order[start[c+1]-1],
 // in increasing index (so each column's sums add in the atoms' order). Atoms change rank or order
 // only at neighbor builds (exchange, sort), so this is found again only after one, or after
-// build_columns (each run's setup). Collective (the shared columns): called from post_force and
+// build_columns (each run's setup). Collective (the riders' masses): called from post_force and
 // build_columns only, on every rank alike.
 void FixIceWater::locate_atoms()
 {
@@ -316,15 +315,6 @@ void FixIceWater::locate_atoms()
     for (int c = 0; c < n; c++)
       for (int j = rstart[c]; j < rstart[c + 1]; j++) mine[c] += rider_mass[j];
     MPI_Allreduce(mine.data(), column_riders.data(), n, MPI_DOUBLE, MPI_SUM, world);
-  }
-  // the columns whose atoms lie on more than one rank (their total force is summed in post_force)
-  shared.clear();
-  if (comm->nprocs > 1) {
-    std::vector<int> here(n), ranks(n);
-    for (int c = 0; c < n; c++) here[c] = start[c + 1] > start[c];
-    MPI_Allreduce(here.data(), ranks.data(), n, MPI_INT, MPI_SUM, world);
-    for (int c = 0; c < n; c++)
-      if (ranks[c] > 1) shared.push_back(c);
   }
   nlocated = nlocal;
   located_build = neighbor->ncalls;
@@ -355,15 +345,14 @@ void FixIceWater::bin_atoms(bool riders, std::vector<int> &first, std::vector<in
   }
 }
 
-// The columns' sums go to every rank as one message of 2N + (shared columns) values (3N + ... with
-// riders): per column this rank's part of F - G W (linear in the atoms' sums), the shared columns'
-// parts of F (where a column is this rank's alone, its F is this rank's sum), the parts of
-// sum m u (W_c for the springs) and of the riders' sum m u (their springs' reaction, which joins F).
+// The columns' sums go to every rank as one message of 2N values (3N with riders): per column this
+// rank's part of F, of sum m u (W_c) and of the riders' sum m u (their springs' reaction, which
+// joins F in the solve).
 void FixIceWater::post_force(int)
 {
   locate_atoms();
   double **x = atom->x, **f = atom->f;
-  const int n = columns->size(), ns = shared.size();
+  const int n = columns->size();
   const double G = columns->stiffness();
   for (int c = 0; c < n; c++) {   // the sums in registers: no chain of stores and loads per column
     double force = 0.0, moment = 0.0, riders = 0.0;
@@ -372,25 +361,21 @@ void FixIceWater::post_force(int)
       moment += displacement(x, j);
     }
     for (int j = rstart[c]; j < rstart[c + 1]; j++) riders += rider_displacement(x, j);
-    column_force[c] = force;
-    partial[c] = force - G * moment / mass[c];   // F - G W
-    partial[n + ns + c] = moment;
-    if (rider_bit) partial[2 * n + ns + c] = riders;
+    partial[c] = force;
+    partial[n + c] = moment;
+    if (rider_bit) partial[2 * n + c] = riders;
   }
-  for (int s = 0; s < ns; s++) partial[n + s] = column_force[shared[s]];
-  const int nsum = (rider_bit ? 3 * n : 2 * n) + ns;
-  MPI_Allreduce(partial.data(), sums.data(), nsum, MPI_DOUBLE, MPI_SUM, world);
-  for (int s = 0; s < ns; s++) column_force[shared[s]] = sums[n + s];
+  MPI_Allreduce(partial.data(), sums.data(), rider_bit ? 3 * n : 2 * n, MPI_DOUBLE, MPI_SUM, world);
   for (int c = 0; c < n; c++) {
-    column_W[c] = sums[n + ns + c] / mass[c];
+    column_W[c] = sums[n + c] / mass[c];
+    rhs[c] = sums[c] - G * sums[n + c] / mass[c];   // F - G W
     // the riders' springs' reaction on the column, sum_r kappa_r (u_r - W_c)
-    if (rider_bit) sums[c] += G / mass[c] * (sums[2 * n + ns + c] - column_W[c] * column_riders[c]);
+    if (rider_bit) rhs[c] += G / mass[c] * (sums[2 * n + c] - column_W[c] * column_riders[c]);
   }
   if (driving()) {   // the start: the columns' accelerations are prescribed
     driven_accel(accel);
     iterations = 0;
   } else {
-    std::copy(sums.begin(), sums.begin() + n, rhs.begin());
     iterations = columns->solve(rhs, accel, tolerance, MAX_ITER);
   }
   if (iterations < 0) {
@@ -402,7 +387,7 @@ void FixIceWater::post_force(int)
   // each atom's share of its column's water force P_c = M_c a_c - F_c (with the riders' reaction R_c:
   // P_c + R_c, as a_c solves for F_c + R_c) and its spring toward W_c, -kappa_i (u_i - W_c); the riders' springs
   for (int c = 0; c < n; c++) {
-    const double share = accel[c] - column_force[c] / mass[c], g = G / mass[c], W = column_W[c];
+    const double share = accel[c] - sums[c] / mass[c], g = G / mass[c], W = column_W[c];
     for (int j = start[c]; j < start[c + 1]; j++)
       f[order[j]][1] += atom_mass[j] * share - g * (displacement(x, j) - atom_mass[j] * W);
     for (int j = rstart[c]; j < rstart[c + 1]; j++) f[rorder[j]][1] -= g * (rider_displacement(x, j) - rider_mass[j] * W);

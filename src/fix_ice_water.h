@@ -50,9 +50,8 @@ class FixIceWater : public Fix {
   std::vector<double> mass;      // per column
   std::vector<double> accel;     // the columns' accelerations of the last solve (the next start)
   std::vector<double> partial;   // this rank's part of the sums (post_force)
-  std::vector<double> sums;      // the sums over all ranks (post_force: F - G W, the shared F)
-  std::vector<double> rhs;       // per column: F - G W (post_force)
-  std::vector<double> column_force;   // per column: F (this rank's part, then the whole)
+  std::vector<double> sums;      // the sums over all ranks (post_force: F, sum m u, the riders')
+  std::vector<double> rhs;       // per column: F - G W + the riders' reaction (post_force)
   std::vector<int> order, start; // the group's local atoms by column (locate_atoms)
   std::vector<double> atom_mass, atom_yref;   // theirs, in that order
   int rider_group, rider_bit;    // keyword riders: the group whose other atoms float on the columns (bit 0: none)
@@ -60,7 +59,6 @@ class FixIceWater : public Fix {
   std::vector<double> rider_mass, rider_yref; // theirs, in that order
   std::vector<double> column_riders;          // per column: the riders' mass (all ranks)
   std::vector<double> column_W;               // per column: W_c (post_force)
-  std::vector<int> shared;       // the columns with atoms on more than one rank
   int nlocated;                  // atom->nlocal then
   bigint located_build;          // neighbor->ncalls then
   int iterations;                // of the last solve
