@@ -411,7 +411,6 @@ def read_faces(path):
     """The cells of a VTK poly data file of equal-sized cells (the crack faces of dump ice/vtk:
     lines in a layer, octagons in 3D) as an array (cells, corners, 3); raises ic.BadFile as
     read_vtp does."""
-    import numpy as np
     import vtk
     from vtk.util.numpy_support import vtk_to_numpy
     pts, _ = read_vtp(path)
@@ -434,7 +433,6 @@ def section_bonds(bonds, length):
     and the period; returns (starts, ends, counts) of the intervals of x in [0, length) over which
     the count is constant (a section's bending rigidity needs bonds across it: a section that few
     cross is where a floe kinks)."""
-    import numpy as np
     lo, hi = bonds[:, :, 0].min(axis=1), bonds[:, :, 0].max(axis=1)
     shift = np.floor(lo / length) * length
     lo, hi = lo - shift, hi - shift   # lo in [0, length), hi < lo + length
@@ -452,7 +450,6 @@ def exaggerate(points, centres, factor, length):
     the mean y of the particle centres in 1 m bins along the periodic length, interpolated, less
     the mean of all (scripts/render-wave and paraview-wave.py: a deflection drawn `factor`
     times, spheres kept round)."""
-    import numpy as np
     nb = max(8, int(length))
     mids = (np.arange(nb) + 0.5) * length / nb
     k = np.minimum((centres[:, 0] % length / length * nb).astype(int), nb - 1)

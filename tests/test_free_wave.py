@@ -62,6 +62,21 @@ OUT = os.path.join(lmp.ROOT, "out", "test_free_wave")
 os.makedirs(OUT, exist_ok=True)
 mode = sys.argv[1]
 
+
+def bonded_pairs(path):
+    """A data file's spheres (rows x y z d density), the x distances between them (periodic in x)
+    and the pairs that create_ice_bonds bonds, found independently: a partner within 1 % of the
+    smaller radius."""
+    lines = open(path).read().splitlines()
+    atoms = np.array([[float(v) for v in l.split()[2:7]] for l in lines[lines.index("Atoms") + 2:] if l.strip()])
+    L = lmp.data_box(path)[0]
+    dx = atoms[:, None, 0] - atoms[None, :, 0]
+    dx -= L * np.round(dx / L)
+    gap = np.hypot(dx, atoms[:, None, 1] - atoms[None, :, 1]) - (atoms[:, None, 3] + atoms[None, :, 3]) / 2
+    near = gap <= 0.01 * np.minimum(atoms[:, None, 3], atoms[None, :, 3]) / 2
+    np.fill_diagonal(near, False)
+    return atoms, dx, near
+
 if mode == "still":
     spec = lmp.make_packing(os.path.join(OUT, "still.data"), 2.5, 1.0, 4)
     _, text = lmp.run("tests/decks/still_water.in", {"specimen": spec, "steps": int(round(10.0 / 1.24e-5))})
@@ -83,14 +98,8 @@ if mode == "still":
 if mode == "riders":
     # a rattler (no bond) lifted 2 m above the floe: pulled back by its column's hydrostatic spring
     spec = lmp.make_packing(os.path.join(OUT, "still.data"), 2.5, 1.0, 4)
-    lines = open(spec).read().splitlines()
-    atoms = np.array([[float(v) for v in l.split()[2:7]] for l in lines[lines.index("Atoms") + 2:] if l.strip()])
+    atoms, _, near = bonded_pairs(spec)
     L = lmp.data_box(spec)[0]
-    dx = atoms[:, None, 0] - atoms[None, :, 0]
-    dx -= L * np.round(dx / L)
-    gap = np.hypot(dx, atoms[:, None, 1] - atoms[None, :, 1]) - (atoms[:, None, 3] + atoms[None, :, 3]) / 2
-    near = gap <= 0.01 * np.minimum(atoms[:, None, 3], atoms[None, :, 3]) / 2
-    np.fill_diagonal(near, False)
     bonded = near.any(axis=1)
     mass = atoms[:, 4] * math.pi / 6 * atoms[:, 3] ** 3
     column = np.floor(atoms[:, 0] / (L / 10)).astype(int) % 10   # make-packing's box starts at x = 0
@@ -132,14 +141,7 @@ if mode == "dispersion":
     lmp.check(p.returncode == 0, "scripts/free-wave-check --k 0.36 ran (rc %d)%s" % (p.returncode, "" if p.returncode
                                                                                       == 0 else ":\n" + p.stdout[-2000:]))
     row = json.load(open(os.path.join(out, "free_wave_check.json")))[0]
-    # the bonded spheres, independently: a partner within 1 % of the smaller radius (periodic in x)
-    lines = open(os.path.join(out, "k0.36", "floe.data")).read().splitlines()
-    atoms = np.array([[float(v) for v in l.split()[2:6]] for l in lines[lines.index("Atoms") + 2:] if l.strip()])
-    dx = atoms[:, None, 0] - atoms[None, :, 0]
-    dx -= row["L"] * np.round(dx / row["L"])
-    gap = np.hypot(dx, atoms[:, None, 1] - atoms[None, :, 1]) - (atoms[:, None, 3] + atoms[None, :, 3]) / 2
-    near = gap <= 0.01 * np.minimum(atoms[:, None, 3], atoms[None, :, 3]) / 2
-    np.fill_diagonal(near, False)
+    atoms, dx, near = bonded_pairs(os.path.join(out, "k0.36", "floe.data"))   # the bonded spheres, independently
     bonded = int(near.any(axis=1).sum())
     log = open(os.path.join(out, "k0.36", "vacuum", "log.liggghts")).read()
     carried = re.search(r"^wave: the water carries (\d+) of (\d+) spheres", log, re.M)
