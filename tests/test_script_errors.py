@@ -433,8 +433,7 @@ check(going and term.returncode == 130 and one_line(out, "run-wave: interrupted"
 # none of those queued
 TOUGH = os.path.join(W, "toughness")
 term = start("toughness", MAT["layer"], "--seeds", 2, "--jobs", 2, "--out", TOUGH)
-mine = lambda: [d for d in (os.path.join(TOUGH, "2.5x5_D0.1_s%d_%s" % (s, k)) for s in (1, 2)
-                            for k in ("intact", "notch1")) if engines(d)]
+mine = lambda: engines(TOUGH, under=True)
 going = wait_for(lambda: len(mine()) == 2, 60)
 rc, out = script("toughness", MAT["layer"], "--seeds", 2, "--out", TOUGH, timeout=15)
 check(rc == 1 and one_line(out, "toughness: %s is in use by another scripts/toughness" % TOUGH) and len(mine()) == 2,
@@ -462,7 +461,7 @@ check(going and term.returncode == 130 and one_line(out, "free-wave-check: inter
 RTT = os.path.join(W, "table_term")
 term = start("run-table", "--coarse", "--cases", "2-1,2-7,2-6", "--jobs", 2, "--tau-end", 20, "--root", RTT)
 rt_runs = {c: os.path.join(RTT, "case%s_coarse" % c) for c in ("2-1", "2-7", "2-6")}
-mine = lambda: [pid for r in rt_runs.values() for pid in engines(r)]
+mine = lambda: engines(RTT, under=True)
 going = wait_for(lambda: len(mine()) == 2, 60)
 out, after, gone = interrupt(term, mine, timeout=30)
 results = [c for c, r in rt_runs.items() if os.path.exists(os.path.join(r, "result.json"))]
