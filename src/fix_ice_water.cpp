@@ -2,7 +2,7 @@
 
    fix ID group ice/water H rho_w [gravity g] [columns N|auto] [thickness W] [reference FIXID]
                                   [tolerance t] [start travelling|standing A k omega T | start modes FILE T]
-                                  [riders GROUP]
+                                  [riders GROUP] [slack s]
 
    The floe (x along it, periodic with length L; y up) is cut into N columns of width L/N by
    the atoms' reference x (their x when the water was at rest, kept by a fix store/state), so a
@@ -18,19 +18,22 @@
    which makes the velocity-Verlet step that of the floe with the water's mass added: the
    energy ice + water is conserved but for the integration error.
 
-   Buoyancy acts on each atom's own displacement u_i = y_i - y_ref,i: G W_c^2 / 2 is the column
-   form of the hydrostatic energy sum_i kappa_i u_i^2 / 2, kappa_i = G m_i / M_c (each atom's
-   share of the column's waterplane), which is larger by sum_i kappa_i (u_i - W_c)^2 / 2. That
-   part, which sums to no force on a column, pulls each atom toward its column's displacement:
-   f_y,i -= kappa_i (u_i - W_c). In an intact floe u_i - W_c is the floe's slope across the
-   column (about 0.05 N a sphere in Case 1-1, against the bonds' 10^3-10^4 N); a piece that has
-   left its column's mean, a sphere or a fragment freed by breaks, floats back as a body on
-   water does (kappa_i / m_i = rho_w g / (M_c / S), the heave of the floe's mass per area).
+   A sphere that has left its place in the floe floats by itself: beyond a slack of s times its
+   diameter d_i (keyword 'slack', default s = 1) from its column's displacement a spring
+   pulls it back,
+       f_y,i -= kappa_i stretch(u_i - W_c),   stretch(delta) = delta -+ s d_i beyond +-s d_i, else 0,
+   kappa_i = G m_i / M_c (its share of the column's waterplane: kappa_i / m_i = rho_w g / (M_c / S),
+   the heave of the floe's mass per area), energy kappa_i stretch^2 / 2, part of the water's. Its
+   reaction is spread over the column by mass (the derivative of that energy through W_c), so it
+   adds no vertical force to a column and leaves the solve alone. Within the slack (an intact
+   floe: u_i - W_c is its slope across the column, 6 mm in Case 1-1 against d = 0.1 m) nothing
+   acts but the column's force. With s = 0 the spring acts everywhere: buoyancy on each atom's
+   own displacement, sum_i kappa_i u_i^2 / 2, the column form G W_c^2 / 2 plus the spring's energy
+   (it stiffens the floe's shapes near the heave frequency: docs/styles/fix_ice_water.md).
    'riders GROUP': the atoms of GROUP outside the fix's group (a packing's rattlers, which no bond
    holds and which the water does not carry) float by the same spring toward their column's W_c,
-   kappa_r = G m_r / M_c, its reaction spread over the column by mass, so that it adds no
-   vertical force and its energy sum_r kappa_r (u_r - W_c)^2 / 2 is the water's: a rattler that
-   leaves the floe floats too.
+   kappa_r = G m_r / M_c; its reaction is a force on the column and joins F in the solve: a
+   rattler that leaves the floe floats too.
 
    'start': for the first T seconds the columns' mean displacements are driven along
        W_c(s) = A r(s) cos(k x_c - omega (s - T))   (standing: A r(s) cos(k x_c)),
@@ -84,13 +87,13 @@ int smooth_size(int n)
 }
 
 FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), gravity(9.81), thickness(0.0), tolerance(1e-12), ncolumns_asked(0), start_T(0.0),
+  Fix(lmp, narg, arg), gravity(9.81), thickness(0.0), slack(1.0), tolerance(1e-12), ncolumns_asked(0), start_T(0.0),
   origin(update->ntimestep), id_ref(NULL), own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), rider_group(0), rider_bit(0), nlocated(0), located_build(-1), iterations(0), energy_step(-1)
 {
   if (narg < 5)
     error->all(FLERR, "Illegal fix ice/water command: expected 'fix ID group ice/water H rho_w [gravity g] "
                "[columns N|auto] [thickness W] [reference FIXID] [tolerance t] [start travelling|standing A k "
-               "omega T | start modes FILE T] [riders GROUP]'");
+               "omega T | start modes FILE T] [riders GROUP] [slack s]'");
   depth = ice_number(error, CMD, "H", arg[3]);
   density = ice_number(error, CMD, "rho_w", arg[4]);
   if (depth <= 0.0 || density <= 0.0)
@@ -99,8 +102,8 @@ FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
   for (int iarg = 5; iarg < narg; iarg += 2) {
     const char *key = arg[iarg];
     if (strcmp(key, "gravity") && strcmp(key, "columns") && strcmp(key, "thickness") && strcmp(key, "reference") &&
-        strcmp(key, "tolerance") && strcmp(key, "start") && strcmp(key, "riders"))
-      ice_unknown_keyword(error, CMD, key, "gravity, columns, thickness, reference, tolerance, start, riders");
+        strcmp(key, "tolerance") && strcmp(key, "start") && strcmp(key, "riders") && strcmp(key, "slack"))
+      ice_unknown_keyword(error, CMD, key, "gravity, columns, thickness, reference, tolerance, start, riders, slack");
     ice_need_value(error, CMD, iarg, narg, arg);
     const char *value = arg[iarg + 1];
     if (!strcmp(key, "start") && !strcmp(value, "modes")) {
@@ -144,6 +147,9 @@ FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
         error->all(FLERR, ("Illegal fix ice/water command: riders group '" + std::string(value) + "' does not exist")
                    .c_str());
       rider_bit = group->bitmask[rider_group];   // its atoms outside the fix's group ride (is_rider)
+    } else if (!strcmp(key, "slack")) {
+      slack = ice_number(error, CMD, "slack", value);
+      if (slack < 0.0) error->all(FLERR, "Illegal fix ice/water command: 'slack' must be >= 0 (diameters)");
     } else if (!strcmp(key, "tolerance")) {
       tolerance = ice_number(error, CMD, "tolerance", value);
       if (tolerance <= 0.0 || tolerance >= 1e-3)
@@ -262,7 +268,7 @@ void FixIceWater::build_columns()
   located_build = -1;   // the columns may have changed
   locate_atoms();
   for (int c = 0; c < n; c++)
-    for (int j = start[c]; j < start[c + 1]; j++) mine[c] += atom_mass[j];
+    for (int j = start[c]; j < start[c + 1]; j++) mine[c] += carried.mass[j];
   MPI_Allreduce(mine.data(), mass.data(), n, MPI_DOUBLE, MPI_SUM, world);
   for (int c = 0; c < n; c++)
     if (mass[c] == 0.0) {
@@ -272,8 +278,9 @@ void FixIceWater::build_columns()
       error->all(FLERR, msg);
     }
   columns->set_masses(mass);
-  partial.assign(3 * n, 0.0);   // F, sum m u, the riders' sum m u
-  sums.assign(3 * n, 0.0);
+  partial.assign(2 * n, 0.0);   // F, sum m u; then the springs' reactions (riders', group's)
+  sums.assign(2 * n, 0.0);
+  reactions.assign(2 * n, 0.0);
   column_W.assign(n, 0.0);
   rhs.assign(n, 0.0);
   mode_cos.resize(modes.size() * n);
@@ -296,34 +303,26 @@ void FixIceWater::setup(int vflag)
 // The group's local atoms by column: those of column c are order[start[c]] .. order[start[c+1]-1],
 // in increasing index (so each column's sums add in the atoms' order). Atoms change rank or order
 // only at neighbor builds (exchange, sort), so this is found again only after one, or after
-// build_columns (each run's setup). Collective (the riders' masses): called from post_force and
-// build_columns only, on every rank alike.
+// build_columns (each run's setup).
 void FixIceWater::locate_atoms()
 {
-  const int nlocal = atom->nlocal, n = columns->size();
+  const int nlocal = atom->nlocal;
   if (located_build == neighbor->ncalls) {   // the same decision on every rank
     if (nlocated != nlocal)
       error->one(FLERR, "Fix ice/water: the atoms changed without a neighbor build (a fix that adds or removes "
                  "atoms without reneighboring?)");
     return;
   }
-  bin_atoms(false, start, order, atom_mass, atom_yref);
-  bin_atoms(true, rstart, rorder, rider_mass, rider_yref);
-  column_riders.assign(n, 0.0);   // each column's riders' mass, over the ranks
-  if (rider_bit) {
-    std::vector<double> mine(n, 0.0);
-    for (int c = 0; c < n; c++)
-      for (int j = rstart[c]; j < rstart[c + 1]; j++) mine[c] += rider_mass[j];
-    MPI_Allreduce(mine.data(), column_riders.data(), n, MPI_DOUBLE, MPI_SUM, world);
-  }
+  bin_atoms(false, start, order, carried);
+  bin_atoms(true, rstart, rorder, riding);
   nlocated = nlocal;
   located_build = neighbor->ncalls;
 }
 
 // The local atoms of the group (riders: the riders outside it) by column: those of column c are
-// list[first[c]] .. list[first[c+1]-1], in increasing index, with their masses and reference y.
-void FixIceWater::bin_atoms(bool riders, std::vector<int> &first, std::vector<int> &list, std::vector<double> &m,
-                            std::vector<double> &yref) const
+// list[first[c]] .. list[first[c+1]-1], in increasing index, with their masses, reference y and
+// slack.
+void FixIceWater::bin_atoms(bool riders, std::vector<int> &first, std::vector<int> &list, Binned &b) const
 {
   const int nlocal = atom->nlocal, n = columns->size();
   double **xref = ref->array_atom;
@@ -337,17 +336,19 @@ void FixIceWater::bin_atoms(bool riders, std::vector<int> &first, std::vector<in
   list.resize(first[n]);
   for (int i = 0; i < nlocal; i++)
     if (column[i] >= 0) list[next[column[i]]++] = i;
-  m.resize(first[n]);
-  yref.resize(first[n]);
+  b.mass.resize(first[n]);
+  b.yref.resize(first[n]);
+  b.gap.resize(first[n]);
   for (int j = 0; j < first[n]; j++) {
-    m[j] = atom->rmass[list[j]];
-    yref[j] = xref[list[j]][1];
+    b.mass[j] = atom->rmass[list[j]];
+    b.yref[j] = xref[list[j]][1];
+    b.gap[j] = slack * 2.0 * atom->radius[list[j]];
   }
 }
 
-// The columns' sums go to every rank as one message of 2N values (3N with riders): per column this
-// rank's part of F, of sum m u (W_c) and of the riders' sum m u (their springs' reaction, which
-// joins F in the solve).
+// The columns' sums go to every rank in two messages: per column this rank's part of F and of
+// sum m u (W_c), then, with W_c known, of the springs' reactions (the riders', which join F in
+// the solve, and the group's, spread over their column).
 void FixIceWater::post_force(int)
 {
   locate_atoms();
@@ -355,23 +356,23 @@ void FixIceWater::post_force(int)
   const int n = columns->size();
   const double G = columns->stiffness();
   for (int c = 0; c < n; c++) {   // the sums in registers: no chain of stores and loads per column
-    double force = 0.0, moment = 0.0, riders = 0.0;
+    double force = 0.0, moment = 0.0;
     for (int j = start[c]; j < start[c + 1]; j++) {
       force += f[order[j]][1];
-      moment += displacement(x, j);
+      moment += carried.mass[j] * (x[order[j]][1] - carried.yref[j]);
     }
-    for (int j = rstart[c]; j < rstart[c + 1]; j++) riders += rider_displacement(x, j);
     partial[c] = force;
     partial[n + c] = moment;
-    if (rider_bit) partial[2 * n + c] = riders;
   }
-  MPI_Allreduce(partial.data(), sums.data(), rider_bit ? 3 * n : 2 * n, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(partial.data(), sums.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
+  // the springs beyond the slack, -kappa_i stretch(u_i - W_c), and this rank's part of their reactions
   for (int c = 0; c < n; c++) {
-    column_W[c] = sums[n + c] / mass[c];
-    rhs[c] = sums[c] - G * sums[n + c] / mass[c];   // F - G W
-    // the riders' springs' reaction on the column, sum_r kappa_r (u_r - W_c)
-    if (rider_bit) rhs[c] += G / mass[c] * (sums[2 * n + c] - column_W[c] * column_riders[c]);
+    const double W = column_W[c] = sums[n + c] / mass[c], g = G / mass[c];
+    partial[c] = spring(x, f, order, carried, start[c], start[c + 1], W, g);
+    partial[n + c] = spring(x, f, rorder, riding, rstart[c], rstart[c + 1], W, g);
   }
+  MPI_Allreduce(partial.data(), reactions.data(), rider_bit ? 2 * n : n, MPI_DOUBLE, MPI_SUM, world);
+  for (int c = 0; c < n; c++) rhs[c] = sums[c] - G * column_W[c] + (rider_bit ? reactions[n + c] : 0.0);   // F - G W + R
   if (driving()) {   // the start: the columns' accelerations are prescribed
     driven_accel(accel);
     iterations = 0;
@@ -384,14 +385,26 @@ void FixIceWater::post_force(int)
              "masses differ too much: use fewer columns)", MAX_ITER);
     error->all(FLERR, msg);
   }
-  // each atom's share of its column's water force P_c = M_c a_c - F_c (with the riders' reaction R_c:
-  // P_c + R_c, as a_c solves for F_c + R_c) and its spring toward W_c, -kappa_i (u_i - W_c); the riders' springs
+  // each atom's share of its column's water force P_c = M_c a_c - F_c (with the riders' reaction:
+  // P_c + R_c, as a_c solves for F_c + R_c) and of the group's springs' reaction
   for (int c = 0; c < n; c++) {
-    const double share = accel[c] - sums[c] / mass[c], g = G / mass[c], W = column_W[c];
-    for (int j = start[c]; j < start[c + 1]; j++)
-      f[order[j]][1] += atom_mass[j] * share - g * (displacement(x, j) - atom_mass[j] * W);
-    for (int j = rstart[c]; j < rstart[c + 1]; j++) f[rorder[j]][1] -= g * (rider_displacement(x, j) - rider_mass[j] * W);
+    const double share = accel[c] - (sums[c] - reactions[c]) / mass[c];
+    for (int j = start[c]; j < start[c + 1]; j++) f[order[j]][1] += carried.mass[j] * share;
   }
+}
+
+// the springs of the atoms list[first..last) toward their column's W beyond their slack, added to
+// f; returns their sum of kappa stretch (kappa = g m)
+double FixIceWater::spring(double **x, double **f, const std::vector<int> &list, const Binned &b, int first, int last,
+                           double W, double g)
+{
+  double reaction = 0.0;
+  for (int j = first; j < last; j++) {
+    const double pull = g * b.mass[j] * IceWater::slack_stretch(x[list[j]][1] - b.yref[j] - W, b.gap[j]);
+    f[list[j]][1] -= pull;
+    reaction += pull;
+  }
+  return reaction;
 }
 
 bool FixIceWater::driving() const
@@ -467,44 +480,39 @@ void FixIceWater::energies()
 {
   if (energy_step == update->ntimestep) return;
   energy_step = update->ntimestep;
-  double **x = atom->x, **v = atom->v, *rmass = atom->rmass, **xref = ref->array_atom;
+  double **x = atom->x, **v = atom->v, *rmass = atom->rmass, *radius = atom->radius, **xref = ref->array_atom;
   int *mask = atom->mask;
   const int nlocal = atom->nlocal, n = columns->size();
   // from the atoms as they are (not post_force's grouping, which a command between runs may
-  // have made stale on some ranks only): per column m u, m v_y, m u^2 (u = y - y_ref) of the
-  // group, and m u, m u^2, m of the riders
-  std::vector<double> mine(6 * n, 0.0), all(6 * n);
+  // have made stale on some ranks only): per column m u and m v_y of the group (u = y - y_ref)
+  std::vector<double> mine(2 * n, 0.0), all(2 * n);
   double drift = 0.0, drift_all;
   for (int i = 0; i < nlocal; i++) {
-    const bool carried = mask[i] & groupbit;
-    if (!carried && !is_rider(mask[i])) continue;
+    if (!(mask[i] & groupbit)) continue;
     const int c = column_of(xref[i][0]);
-    const double mu = rmass[i] * (x[i][1] - xref[i][1]);
-    mine[(carried ? 0 : 3) * n + c] += mu;
-    mine[(carried ? 2 : 4) * n + c] += mu * (x[i][1] - xref[i][1]);
-    if (!carried) {
-      mine[5 * n + c] += rmass[i];
-      continue;
-    }
+    mine[c] += rmass[i] * (x[i][1] - xref[i][1]);
     mine[n + c] += rmass[i] * v[i][1];
     double dx = std::fabs(x[i][0] - xref[i][0]);
     dx = std::fmod(dx, length);
     drift = std::fmax(drift, std::fmin(dx, length - dx));
   }
-  MPI_Allreduce(mine.data(), all.data(), 6 * n, MPI_DOUBLE, MPI_SUM, world);
+  MPI_Allreduce(mine.data(), all.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
   MPI_Allreduce(&drift, &drift_all, 1, MPI_DOUBLE, MPI_MAX, world);
   std::vector<double> W(n), V(n);
-  // sum_i kappa_i (u_i - W_c)^2 / 2, kappa_i = G m_i / M_c, group and riders, from the sums of m u^2,
-  // m u and m (their differences lose about 1e-16 G W^2, far below the energies' other errors)
-  double springs = 0.0;
   for (int c = 0; c < n; c++) {
     W[c] = all[c] / mass[c];
     V[c] = all[n + c] / mass[c];
-    springs += 0.5 * columns->stiffness() / mass[c] *
-               (all[2 * n + c] - mass[c] * W[c] * W[c] + all[4 * n + c] - 2.0 * W[c] * all[3 * n + c] +
-                all[5 * n + c] * W[c] * W[c]);
   }
-  energy[0] = columns->potential(W) + springs;
+  // the springs' energy, sum_i kappa_i stretch(u_i - W_c)^2 / 2, kappa_i = G m_i / M_c, group and riders
+  double springs = 0.0, springs_all;
+  for (int i = 0; i < nlocal; i++) {
+    if (!(mask[i] & groupbit) && !is_rider(mask[i])) continue;
+    const int c = column_of(xref[i][0]);
+    springs += columns->stiffness() / mass[c] * rmass[i] *
+               IceWater::slack_energy(x[i][1] - xref[i][1] - W[c], slack * 2.0 * radius[i]);
+  }
+  MPI_Allreduce(&springs, &springs_all, 1, MPI_DOUBLE, MPI_SUM, world);
+  energy[0] = columns->potential(W) + springs_all;
   energy[1] = columns->kinetic(V);
   energy[2] = drift_all / width;
 }

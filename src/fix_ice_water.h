@@ -35,7 +35,7 @@ class FixIceWater : public Fix {
   void restart(char *);
 
  private:
-  double depth, density, gravity, thickness, tolerance;
+  double depth, density, gravity, thickness, slack, tolerance;   // slack: of the springs, in diameters
   int ncolumns_asked;            // 0: 2 mean diameters wide
   struct Mode { double A, k, omega, phase; };   // A cos(k x - omega (s - T) + phase)
   std::vector<Mode> modes;       // the start's waves (none: no start)
@@ -50,15 +50,16 @@ class FixIceWater : public Fix {
   std::vector<double> mass;      // per column
   std::vector<double> accel;     // the columns' accelerations of the last solve (the next start)
   std::vector<double> partial;   // this rank's part of the sums (post_force)
-  std::vector<double> sums;      // the sums over all ranks (post_force: F, sum m u, the riders')
+  std::vector<double> sums;      // the sums over all ranks (post_force: F, sum m u)
+  std::vector<double> reactions; // and of the springs' reactions (the group's, the riders')
   std::vector<double> rhs;       // per column: F - G W + the riders' reaction (post_force)
+  struct Binned { std::vector<double> mass, yref, gap; };   // per binned atom: m, y_ref, slack s d
   std::vector<int> order, start; // the group's local atoms by column (locate_atoms)
-  std::vector<double> atom_mass, atom_yref;   // theirs, in that order
+  Binned carried;                // theirs, in that order
   int rider_group, rider_bit;    // keyword riders: the group whose other atoms float on the columns (bit 0: none)
-  std::vector<int> rorder, rstart;            // the riders' local atoms by column
-  std::vector<double> rider_mass, rider_yref; // theirs, in that order
-  std::vector<double> column_riders;          // per column: the riders' mass (all ranks)
-  std::vector<double> column_W;               // per column: W_c (post_force)
+  std::vector<int> rorder, rstart;   // the riders' local atoms by column
+  Binned riding;                 // theirs, in that order
+  std::vector<double> column_W;  // per column: W_c (post_force)
   int nlocated;                  // atom->nlocal then
   bigint located_build;          // neighbor->ncalls then
   int iterations;                // of the last solve
@@ -67,11 +68,10 @@ class FixIceWater : public Fix {
 
   int column_of(double xref) const;
   void locate_atoms();
-  void bin_atoms(bool riders, std::vector<int> &first, std::vector<int> &list, std::vector<double> &m,
-                 std::vector<double> &yref) const;
-  double displacement(double **x, int j) const { return atom_mass[j] * (x[order[j]][1] - atom_yref[j]); }   // m (y - y_ref)
+  void bin_atoms(bool riders, std::vector<int> &first, std::vector<int> &list, Binned &b) const;
+  static double spring(double **x, double **f, const std::vector<int> &list, const Binned &b, int first, int last,
+                       double W, double g);
   bool is_rider(int mask) const { return (mask & rider_bit) && !(mask & groupbit); }
-  double rider_displacement(double **x, int j) const { return rider_mass[j] * (x[rorder[j]][1] - rider_yref[j]); }
   bool driving() const;
   void read_modes(const char *file);
   void driven_accel(std::vector<double> &a) const;

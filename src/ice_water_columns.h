@@ -29,6 +29,19 @@
 
 namespace IceWater {
 
+// The hydrostatic spring of a sphere toward its column's displacement (fix ice/water): its
+// stretch, delta beyond the slack +-gap (0 within it), and its energy per unit stiffness,
+// stretch^2 / 2, of which -stretch is the derivative in delta (force continuous at the gap).
+inline double slack_stretch(double delta, double gap)
+{
+  return delta > gap ? delta - gap : (delta < -gap ? delta + gap : 0.0);
+}
+inline double slack_energy(double delta, double gap)
+{
+  const double s = slack_stretch(delta, gap);
+  return 0.5 * s * s;
+}
+
 struct Water {
   double depth;     // H [m]
   double density;   // rho_w [kg/m^3]

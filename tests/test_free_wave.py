@@ -37,9 +37,13 @@ dispersion: issue #16's check 2 by scripts/free-wave-check --k 0.36 (coarse sphe
         in the water (before they were left dry) missed by +3.2 and +2.9 %: a rattler given the
         water's pressure by mass share, with no bond to hold it, swings against the floe.
 riders: a flat floe at rest with its rattlers lifted 2 m (tests/decks/riders.in): with 'riders all'
-        each feels f_y = -kappa_r 2 m, kappa_r = G m_r / M_c (G = rho_w g S; the column's bonded
-        mass M_c, the rattlers and the columns from the data file with numpy), to 1e-9, the water
-        holds their spring energy kappa_r (2 m)^2 / 2, and they fall back; with no atom outside
+        each feels f_y = -kappa_r (2 m - s d_r), kappa_r = G m_r / M_c (G = rho_w g S; the column's
+        bonded mass M_c, the rattlers, their diameters d_r and the columns from the data file with
+        numpy), to 1e-9, at slack s = 1 (the default), 0 and 0.4; the water holds their spring energy
+        kappa_r (2 m - s d_r)^2 / 2, and they fall back; with a slack of 30 diameters they
+        feel nothing and the water holds no energy; a bonded atom lifted 2 m: the water holds
+        G W_c^2 / 2 + sum kappa stretch(u - W_c)^2 / 2 over its column's atoms (the
+        smallest of them, at rest, lie beyond their slack from W_c = m 2 m / M_c too); with no atom outside
         the fix's group among the riders ('riders floe') no force acts on them (they would stay up: the defect of a floe whose pieces left it for good);
         a riders group that does not exist stops the fix with its name.
 restart: the free wave to tau = 1 with a restart file at its end, continued one frame by
@@ -96,7 +100,7 @@ if mode == "still":
     sys.exit(0)
 
 if mode == "riders":
-    # a rattler (no bond) lifted 2 m above the floe: pulled back by its column's hydrostatic spring
+    # atoms lifted above the floe: pulled back beyond their slack by their column's hydrostatic spring
     spec = lmp.make_packing(os.path.join(OUT, "still.data"), 2.5, 1.0, 4)
     atoms, _, near = bonded_pairs(spec)
     L = lmp.data_box(spec)[0]
@@ -105,17 +109,38 @@ if mode == "riders":
     column = np.floor(atoms[:, 0] / (L / 10)).astype(int) % 10   # make-packing's box starts at x = 0
     M = np.bincount(column[bonded], weights=mass[bonded], minlength=10)
     G = 1025.0 * 9.81 * (L / 10) * 0.1   # rho_w g S, S = L/N x D
-    kappa = G * mass[~bonded] / M[column[~bonded]]
+    kappa = G * mass / M[column]
     lmp.check((~bonded).sum() > 0, "the packing has %d rattlers" % (~bonded).sum())
-    _, text = lmp.run("tests/decks/riders.in", {"specimen": spec})
-    rows = lmp.thermo(text)
-    f0, e0 = rows[0]["fr"], rows[0]["water[1]"]
-    lmp.check(abs(f0 / (-2.0 * kappa.sum()) - 1) < 1e-9 and abs(e0 / (0.5 * 4.0 * kappa.sum()) - 1) < 1e-6,
-              "lifted 2 m: the rattlers' force %.6g N against -kappa 2 m = %.6g N (kappa = G m_r / M_c from the data "
-              "file), the water's spring energy %.6g J against %.6g J" % (f0, -2 * kappa.sum(), e0, 2 * kappa.sum()))
-    top = max(r["ymax"] for r in rows)
-    lmp.check(rows[-1]["ymax"] < top, "they fall back: highest %.4f m at the start, %.4f m after 4000 steps"
-              % (top, rows[-1]["ymax"]))
+    for slack in (1.0, 0.0, 0.4):
+        stretch = 2.0 - slack * atoms[~bonded, 3]   # DY beyond s d (W_c = 0: the floe is at rest)
+        force, energy = -(kappa[~bonded] * stretch).sum(), 0.5 * (kappa[~bonded] * stretch ** 2).sum()
+        _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "slack": "slack %g" % slack})
+        rows = lmp.thermo(text)
+        f0, e0 = rows[0]["fr"], rows[0]["water[1]"]
+        lmp.check(abs(f0 / force - 1) < 1e-9 and abs(e0 / energy - 1) < 1e-6,
+                  "slack %g, lifted 2 m: the rattlers' force %.6g N against -kappa (2 m - s d) = %.6g N (kappa = G m_r / "
+                  "M_c, d from the data file), the water's spring energy %.6g J against %.6g J" % (slack, f0, force, e0,
+                                                                                                 energy))
+        top = max(r["ymax"] for r in rows)
+        lmp.check(rows[-1]["ymax"] < top, "they fall back: highest %.4f m at the start, %.4f m after 4000 steps"
+                  % (top, rows[-1]["ymax"]))
+    # within the slack nothing pulls: lifted 2 m with a slack of 30 diameters (over 2.25 m)
+    _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "slack": "slack 30"})
+    row = lmp.thermo(text)[0]
+    lmp.check(row["fr"] == 0 and row["water[1]"] == 0, "slack 30, lifted 2 m, within 30 diameters: force %g N, "
+              "energy %g J" % (row["fr"], row["water[1]"]))
+    # a bonded atom of the floe lifted 2 m (its bonds break): the column's displacement W_c = m DY / M_c
+    # moves with it, buoyancy G W_c^2 / 2 plus its spring beyond the slack
+    one = int(np.flatnonzero(bonded)[len(bonded) // 2])
+    W = 2.0 * mass[one] / M[column[one]]
+    delta = np.where(np.arange(len(atoms)) == one, 2.0, 0.0) - W   # u - W_c of the column's atoms
+    stretch = np.sign(delta) * np.maximum(np.abs(delta) - atoms[:, 3], 0.0)
+    mine = column == column[one]   # its carried atoms and its riders
+    energy = 0.5 * G * W * W + 0.5 * (kappa[mine] * stretch[mine] ** 2).sum()
+    _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "lift": "one", "one": one + 1})
+    e0 = lmp.thermo(text)[0]["water[1]"]
+    lmp.check(abs(e0 / energy - 1) < 1e-6, "a bonded atom lifted 2 m: the water's energy %.8g J against G W_c^2 / 2 + "
+              "sum kappa stretch(u - W_c)^2 / 2 over its column = %.8g J (W_c = %.4f m)" % (e0, energy, W))
     _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "riders": "riders floe"})   # none outside floe
     rows = lmp.thermo(text)
     lmp.check(rows[0]["fr"] == 0 and rows[-1]["ymax"] == rows[0]["ymax"],

@@ -145,3 +145,21 @@ TEST(WaterColumns, RefusesBadInput)
   mass[3] = 0.0;
   EXPECT_THROW(cols.set_masses(mass), std::invalid_argument);
 }
+
+// the slack spring: nothing within +-gap, then linear; the force -stretch is minus the energy's
+// derivative (central differences) on both sides and at the gap's edges, where both are continuous
+TEST(WaterColumns, SlackSpringIsTheDerivativeOfItsEnergy)
+{
+  const double gap = 0.1, h = 1e-6;
+  for (double delta : {-2.0, -0.3, -0.1 - 2e-6, -0.05, 0.0, 0.07, 0.1 + 2e-6, 0.35, 3.0}) {
+    const double derivative = (slack_energy(delta + h, gap) - slack_energy(delta - h, gap)) / (2.0 * h);
+    EXPECT_NEAR(slack_stretch(delta, gap), derivative, 1e-8) << delta;
+  }
+  EXPECT_EQ(slack_stretch(0.0999, gap), 0.0);
+  EXPECT_EQ(slack_stretch(-0.0999, gap), 0.0);
+  EXPECT_DOUBLE_EQ(slack_stretch(0.35, gap), 0.25);
+  EXPECT_DOUBLE_EQ(slack_stretch(-0.35, gap), -0.25);
+  EXPECT_DOUBLE_EQ(slack_energy(-0.35, gap), 0.03125);
+  EXPECT_DOUBLE_EQ(slack_stretch(0.35, 0.0), 0.35);   // no slack: the plain spring
+  EXPECT_NEAR(slack_stretch(0.1 + 1e-12, gap), 0.0, 2e-12);   // continuous at the edge
+}
