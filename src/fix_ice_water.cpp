@@ -13,7 +13,7 @@
    shared among its atoms by mass, f_y,i += m_i P_c / M_c: the generalized force of the water's
    energy on the atoms (thin-plate view: how the load is spread through the thickness does not
    matter for waves much longer than the floe is thick). The columns' accelerations a solve
-       (diag(M) + K) a = F - G W,   F_c = sum of the atoms' f_y
+       (diag(M) + K) a = F - G W + R,   F_c = sum of the atoms' f_y, R_c the riders' springs' reaction (below)
    each step, with every other force already in f (so the fix belongs after the force fixes),
    which makes the velocity-Verlet step that of the floe with the water's mass added: the
    energy ice + water is conserved but for the integration error.
@@ -278,7 +278,7 @@ void FixIceWater::build_columns()
       error->all(FLERR, msg);
     }
   columns->set_masses(mass);
-  partial.assign(2 * n, 0.0);   // F, sum m u; then the springs' reactions (riders', group's)
+  partial.assign(2 * n, 0.0);   // F, sum m u; then the springs' reactions (the group's, the riders')
   sums.assign(2 * n, 0.0);
   reactions.assign(2 * n, 0.0);
   column_W.assign(n, 0.0);
@@ -385,8 +385,8 @@ void FixIceWater::post_force(int)
              "masses differ too much: use fewer columns)", MAX_ITER);
     error->all(FLERR, msg);
   }
-  // each atom's share of its column's water force P_c = M_c a_c - F_c (with the riders' reaction:
-  // P_c + R_c, as a_c solves for F_c + R_c) and of the group's springs' reaction
+  // each atom's share of its column's water force P_c = M_c a_c - F_c (with the riders' reaction R_r:
+  // P_c + R_r, as a_c solves for F_c + R_r) and of the group's springs' reaction (reactions[c])
   for (int c = 0; c < n; c++) {
     const double share = accel[c] - (sums[c] - reactions[c]) / mass[c];
     for (int j = start[c]; j < start[c + 1]; j++) f[order[j]][1] += carried.mass[j] * share;

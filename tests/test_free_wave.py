@@ -13,15 +13,15 @@ ranks:  an elastic free wave (1 mm, k2 = 0.6 1/m, no friction) on 1 and 2 ranks:
 energy: the same wave over 10 periods with the water (rho_w = 1025) and without (rho_w = 1e-6):
         the water's energy exchanges with the ice's (it holds more than a third of it at times),
         and the total ice + water drifts within the dry floe's bound, 0.5 % over 10 periods (the
-        contacts' and the time step's drift; measured 7.0e-5 wet, 1.9e-4 dry). The two drifts are
+        contacts' and the time step's drift; measured 8.2e-5 wet, 1.4e-4 dry). The two drifts are
         not compared more closely: each moves by 2x with the runs' last bits; the water's own
         conservation, 1e-5 over 20 periods, is in tests/unit/test_ice_water_columns.cpp.
         Issue #16's check 3, 1e-5 over 10 periods: (a) the wave on water with the contact springs
         at 1e-6 of the seed's (tests/decks/no_contacts.in) at the decks' step (9.2e-6 measured):
         the bonds, the water's implicit added mass and the time step conserve it; (b) the seed's
-        contact law at a quarter of the decks' step, 3.1e-6 s (6.3e-6 measured), and its drift
-        smaller than at the decks' step by more than 2 times (11 measured): what the seed's
-        contacts add at the decks' step (7.0e-5) is their switch at the bonded pairs' rest length
+        contact law at a quarter of the decks' step, 3.1e-6 s (4.7e-6 measured), and its drift
+        smaller than at the decks' step by more than 2 times (17 measured): what the seed's
+        contacts add at the decks' step (8.2e-5) is their switch at the bonded pairs' rest length
         and falls about as dt (docs/wave-cases.md, "Its energy").
 sea:    'start modes FILE' (the irregular sea of scripts/jonswap): a file holding the travelling
         wave's one mode gives the same run as 'start travelling' to round-off; two modes (k2 and
@@ -43,7 +43,10 @@ riders: a flat floe at rest with its rattlers lifted 2 m (tests/decks/riders.in)
         kappa_r (2 m - s d_r)^2 / 2, and they fall back; with a slack of 30 diameters they
         feel nothing and the water holds no energy; a bonded atom lifted 2 m: the water holds
         G W_c^2 / 2 + sum kappa stretch(u - W_c)^2 / 2 over its column's atoms (the
-        smallest of them, at rest, lie beyond their slack from W_c = m 2 m / M_c too); with no atom outside
+        smallest of them, at rest, lie beyond their slack from W_c = m 2 m / M_c too), and all
+        atoms together feel -G W_c to 1e-9 (the springs' reactions spread over the column; with the
+        rattlers lifted, 0: their reaction joins the column's force); slack 1 and the lifted atom
+        also on 2 ranks (the second reduction); with no atom outside
         the fix's group among the riders ('riders floe') no force acts on them (they would stay up: the defect of a floe whose pieces left it for good);
         a riders group that does not exist stops the fix with its name.
 restart: the free wave to tau = 1 with a restart file at its end, continued one frame by
@@ -111,16 +114,19 @@ if mode == "riders":
     G = 1025.0 * 9.81 * (L / 10) * 0.1   # rho_w g S, S = L/N x D
     kappa = G * mass / M[column]
     lmp.check((~bonded).sum() > 0, "the packing has %d rattlers" % (~bonded).sum())
-    for slack in (1.0, 0.0, 0.4):
+    for slack, ranks in ((1.0, 1), (0.0, 1), (0.4, 1), (1.0, 2)):
         stretch = 2.0 - slack * atoms[~bonded, 3]   # DY beyond s d (W_c = 0: the floe is at rest)
         force, energy = -(kappa[~bonded] * stretch).sum(), 0.5 * (kappa[~bonded] * stretch ** 2).sum()
-        _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "slack": "slack %g" % slack})
+        _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "slack": "slack %g" % slack}, np=ranks)
         rows = lmp.thermo(text)
-        f0, e0 = rows[0]["fr"], rows[0]["water[1]"]
+        f0, e0, total = rows[0]["fr"], rows[0]["water[1]"], rows[0]["fall"]
         lmp.check(abs(f0 / force - 1) < 1e-9 and abs(e0 / energy - 1) < 1e-6,
-                  "slack %g, lifted 2 m: the rattlers' force %.6g N against -kappa (2 m - s d) = %.6g N (kappa = G m_r / "
-                  "M_c, d from the data file), the water's spring energy %.6g J against %.6g J" % (slack, f0, force, e0,
-                                                                                                 energy))
+                  "slack %g, %d rank(s), lifted 2 m: the rattlers' force %.6g N against -kappa (2 m - s d) = %.6g N "
+                  "(kappa = G m_r / M_c, d from the data file), the water's spring energy %.6g J against %.6g J"
+                  % (slack, ranks, f0, force, e0, energy))
+        # their reaction joins the columns' force in the solve: all atoms together feel -G sum W_c = 0
+        lmp.check(abs(total) < 1e-6 * abs(force), "the vertical force on all atoms %.3g N (the rattlers' reaction "
+                  "balances their pull: 0 within 1e-6 of it)" % total)
         top = max(r["ymax"] for r in rows)
         lmp.check(rows[-1]["ymax"] < top, "they fall back: highest %.4f m at the start, %.4f m after 4000 steps"
                   % (top, rows[-1]["ymax"]))
@@ -137,10 +143,15 @@ if mode == "riders":
     stretch = np.sign(delta) * np.maximum(np.abs(delta) - atoms[:, 3], 0.0)
     mine = column == column[one]   # its carried atoms and its riders
     energy = 0.5 * G * W * W + 0.5 * (kappa[mine] * stretch[mine] ** 2).sum()
-    _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "lift": "one", "one": one + 1})
-    e0 = lmp.thermo(text)[0]["water[1]"]
-    lmp.check(abs(e0 / energy - 1) < 1e-6, "a bonded atom lifted 2 m: the water's energy %.8g J against G W_c^2 / 2 + "
-              "sum kappa stretch(u - W_c)^2 / 2 over its column = %.8g J (W_c = %.4f m)" % (e0, energy, W))
+    for ranks in (1, 2):
+        _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "lift": "one", "one": one + 1}, np=ranks)
+        e0, total = lmp.thermo(text)[0]["water[1]"], lmp.thermo(text)[0]["fall"]
+        lmp.check(abs(e0 / energy - 1) < 1e-6, "%d rank(s), a bonded atom lifted 2 m: the water's energy %.8g J against "
+                  "G W_c^2 / 2 + sum kappa stretch(u - W_c)^2 / 2 over its column = %.8g J (W_c = %.4f m)"
+                  % (ranks, e0, energy, W))
+        # the springs' reactions are spread over the column: all atoms together feel the buoyancy -G W_c alone
+        lmp.check(abs(total / (-G * W) - 1) < 1e-9, "the vertical force on all atoms %.8g N against -G W_c = %.8g N"
+                  % (total, -G * W))
     _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "riders": "riders floe"})   # none outside floe
     rows = lmp.thermo(text)
     lmp.check(rows[0]["fr"] == 0 and rows[-1]["ymax"] == rows[0]["ymax"],
