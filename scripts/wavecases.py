@@ -459,6 +459,20 @@ def exaggerate(points, centres, factor, length):
     return out
 
 
+def farthest_from_midline(vtp, length):
+    """The largest vertical distance [m] of a sphere's centre from the floe's mid-line in a frame's
+    particles part: the mid-line the median y of the centres in 1 m bins along the periodic
+    length (a piece that left the floe for good shows as metres; an intact floe as its half
+    thickness and its tilt)."""
+    pts, _ = read_vtp(vtp)
+    nb = max(8, int(length))
+    k = np.minimum((pts[:, 0] % length / length * nb).astype(int), nb - 1)
+    mid = np.full(nb, np.nan)
+    for b in np.unique(k):
+        mid[b] = np.median(pts[k == b, 1])
+    return float(np.abs(pts[:, 1] - mid[k]).max())
+
+
 def fragment_table(vtp, length):
     """Fragments of a frame (the c_frag label of compute ice/fragments): rows (label, atoms,
     length), largest first. Length: the x-extent of the fragment's centres on the periodic floe
@@ -532,6 +546,7 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
            "fragment_length_per_atom": float((lengths * atoms).sum() / atoms.sum()),
            "fragment_length_median_multi": float(np.median(lengths[atoms > 1])) if (atoms > 1).any() else None,
            "largest_fragment_atoms": int(atoms.max()), "largest_fragment_length": float(lengths.max()),
+           "farthest_from_midline_m": farthest_from_midline(last[0].parts["particles"], L),
            "dt_over_dt_crit": max(ratio) if ratio else None,
            "dt_over_dt_closed": max(closed) if closed else None, "loop_s": sum(t for t, _ in loops), "wall_s": wall}
     wave = os.path.join(run, "wave.txt")
