@@ -339,6 +339,7 @@ void FixIceWater::bin_atoms(bool riders, std::vector<int> &first, std::vector<in
   b.mass.resize(first[n]);
   b.yref.resize(first[n]);
   b.gap.resize(first[n]);
+  b.u.resize(first[n]);
   for (int j = 0; j < first[n]; j++) {
     b.mass[j] = atom->rmass[list[j]];
     b.yref[j] = xref[list[j]][1];
@@ -355,21 +356,25 @@ void FixIceWater::post_force(int)
   double **x = atom->x, **f = atom->f;
   const int n = columns->size();
   const double G = columns->stiffness();
-  for (int c = 0; c < n; c++) {   // the sums in registers: no chain of stores and loads per column
+  // the sums in registers (no chain of stores and loads per column); each atom's u = y - y_ref kept
+  // in its binned order, for the springs
+  for (int c = 0; c < n; c++) {
     double force = 0.0, moment = 0.0;
     for (int j = start[c]; j < start[c + 1]; j++) {
       force += f[order[j]][1];
-      moment += carried.mass[j] * (x[order[j]][1] - carried.yref[j]);
+      const double u = carried.u[j] = x[order[j]][1] - carried.yref[j];
+      moment += carried.mass[j] * u;
     }
     partial[c] = force;
     partial[n + c] = moment;
   }
+  for (size_t j = 0; j < rorder.size(); j++) riding.u[j] = x[rorder[j]][1] - riding.yref[j];
   MPI_Allreduce(partial.data(), sums.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
   // the springs beyond the slack, -kappa_i stretch(u_i - W_c), and this rank's part of their reactions
   for (int c = 0; c < n; c++) {
     const double W = column_W[c] = sums[n + c] / mass[c], g = G / mass[c];
-    partial[c] = spring(x, f, order, carried, start[c], start[c + 1], W, g);
-    partial[n + c] = spring(x, f, rorder, riding, rstart[c], rstart[c + 1], W, g);
+    partial[c] = spring(f, order, carried, start[c], start[c + 1], W, g);
+    partial[n + c] = spring(f, rorder, riding, rstart[c], rstart[c + 1], W, g);
   }
   MPI_Allreduce(partial.data(), reactions.data(), rider_bit ? 2 * n : n, MPI_DOUBLE, MPI_SUM, world);
   for (int c = 0; c < n; c++) rhs[c] = sums[c] - G * column_W[c] + (rider_bit ? reactions[n + c] : 0.0);   // F - G W + R
@@ -394,15 +399,19 @@ void FixIceWater::post_force(int)
 }
 
 // the springs of the atoms list[first..last) toward their column's W beyond their slack, added to
-// f; returns their sum of kappa stretch (kappa = g m)
-double FixIceWater::spring(double **x, double **f, const std::vector<int> &list, const Binned &b, int first, int last,
-                           double W, double g)
+// f (an intact floe's atoms are all within it: f is touched only where one pulls); returns their
+// sum of kappa stretch (kappa = g m)
+double FixIceWater::spring(double **f, const std::vector<int> &list, const Binned &b, int first, int last, double W,
+                           double g)
 {
   double reaction = 0.0;
   for (int j = first; j < last; j++) {
-    const double pull = g * b.mass[j] * IceWater::slack_stretch(x[list[j]][1] - b.yref[j] - W, b.gap[j]);
-    f[list[j]][1] -= pull;
-    reaction += pull;
+    const double stretch = IceWater::slack_stretch(b.u[j] - W, b.gap[j]);
+    if (stretch != 0.0) {
+      const double pull = g * b.mass[j] * stretch;
+      f[list[j]][1] -= pull;
+      reaction += pull;
+    }
   }
   return reaction;
 }
