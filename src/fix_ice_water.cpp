@@ -88,7 +88,7 @@ int smooth_size(int n)
 
 FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
   Fix(lmp, narg, arg), gravity(9.81), thickness(0.0), slack(1.0), tolerance(1e-12), ncolumns_asked(0), start_T(0.0),
-  origin(update->ntimestep), id_ref(NULL), own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), rider_group(0), rider_bit(0), nlocated(0), located_build(-1), iterations(0), energy_step(-1)
+  origin(update->ntimestep), id_ref(NULL), own_ref(false), ref(NULL), length(0.0), xlo(0.0), width(0.0), rider_bit(0), nlocated(0), located_build(-1), iterations(0), energy_step(-1)
 {
   if (narg < 5)
     error->all(FLERR, "Illegal fix ice/water command: expected 'fix ID group ice/water H rho_w [gravity g] "
@@ -142,7 +142,7 @@ FixIceWater::FixIceWater(LAMMPS *lmp, int narg, char **arg) :
       thickness = ice_number(error, CMD, "thickness", value);
       if (thickness <= 0.0) error->all(FLERR, "Illegal fix ice/water command: 'thickness' must be > 0");
     } else if (!strcmp(key, "riders")) {
-      rider_group = group->find(value);
+      const int rider_group = group->find(value);
       if (rider_group < 0)
         error->all(FLERR, ("Illegal fix ice/water command: riders group '" + std::string(value) + "' does not exist")
                    .c_str());
@@ -268,7 +268,7 @@ void FixIceWater::build_columns()
   located_build = -1;   // the columns may have changed
   locate_atoms();
   for (int c = 0; c < n; c++)
-    for (int j = start[c]; j < start[c + 1]; j++) mine[c] += carried.mass[j];
+    for (int j = carried.first[c]; j < carried.first[c + 1]; j++) mine[c] += carried.mass[j];
   MPI_Allreduce(mine.data(), mass.data(), n, MPI_DOUBLE, MPI_SUM, world);
   for (int c = 0; c < n; c++)
     if (mass[c] == 0.0) {
@@ -281,7 +281,6 @@ void FixIceWater::build_columns()
   partial.assign(2 * n, 0.0);   // F, sum m u; then the springs' reactions (the group's, the riders')
   sums.assign(2 * n, 0.0);
   reactions.assign(2 * n, 0.0);
-  column_W.assign(n, 0.0);
   rhs.assign(n, 0.0);
   mode_cos.resize(modes.size() * n);
   mode_sin.resize(modes.size() * n);
@@ -300,8 +299,8 @@ void FixIceWater::setup(int vflag)
   post_force(vflag);
 }
 
-// The group's local atoms by column: those of column c are order[start[c]] .. order[start[c+1]-1],
-// in increasing index (so each column's sums add in the atoms' order). Atoms change rank or order
+// The group's local atoms and the riders by column (bin_atoms), each column's in increasing index
+// (so its sums add in the atoms' order). Atoms change rank or order
 // only at neighbor builds (exchange, sort), so this is found again only after one, or after
 // build_columns (each run's setup).
 void FixIceWater::locate_atoms()
@@ -313,17 +312,17 @@ void FixIceWater::locate_atoms()
                  "atoms without reneighboring?)");
     return;
   }
-  bin_atoms(false, start, order, carried);
-  bin_atoms(true, rstart, rorder, riding);
+  bin_atoms(false, carried);
+  bin_atoms(true, riding);
   nlocated = nlocal;
   located_build = neighbor->ncalls;
 }
 
-// The local atoms of the group (riders: the riders outside it) by column: those of column c are
-// list[first[c]] .. list[first[c+1]-1], in increasing index, with their masses, reference y and
-// slack.
-void FixIceWater::bin_atoms(bool riders, std::vector<int> &first, std::vector<int> &list, Binned &b) const
+// The local atoms of the group (riders: the riders outside it) by column, in increasing index,
+// with their masses, reference y and slack.
+void FixIceWater::bin_atoms(bool riders, Binned &b) const
 {
+  std::vector<int> &first = b.first, &list = b.list;
   const int nlocal = atom->nlocal, n = columns->size();
   double **xref = ref->array_atom;
   int *mask = atom->mask;
@@ -360,24 +359,27 @@ void FixIceWater::post_force(int)
   // in its binned order, for the springs
   for (int c = 0; c < n; c++) {
     double force = 0.0, moment = 0.0;
-    for (int j = start[c]; j < start[c + 1]; j++) {
-      force += f[order[j]][1];
-      const double u = carried.u[j] = x[order[j]][1] - carried.yref[j];
+    for (int j = carried.first[c]; j < carried.first[c + 1]; j++) {
+      force += f[carried.list[j]][1];
+      const double u = carried.u[j] = x[carried.list[j]][1] - carried.yref[j];
       moment += carried.mass[j] * u;
     }
     partial[c] = force;
     partial[n + c] = moment;
   }
-  for (size_t j = 0; j < rorder.size(); j++) riding.u[j] = x[rorder[j]][1] - riding.yref[j];
+  for (size_t j = 0; j < riding.list.size(); j++) riding.u[j] = x[riding.list[j]][1] - riding.yref[j];
   MPI_Allreduce(partial.data(), sums.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
-  // the springs beyond the slack, -kappa_i stretch(u_i - W_c), and this rank's part of their reactions
+  // F - G W, the springs beyond the slack, -kappa_i stretch(u_i - W_c), and this rank's part of
+  // their reactions; the riders' joins the right-hand side (F - G W + R)
   for (int c = 0; c < n; c++) {
-    const double W = column_W[c] = sums[n + c] / mass[c], g = G / mass[c];
-    partial[c] = spring(f, order, carried, start[c], start[c + 1], W, g);
-    partial[n + c] = spring(f, rorder, riding, rstart[c], rstart[c + 1], W, g);
+    const double W = sums[n + c] / mass[c], g = G / mass[c];
+    rhs[c] = sums[c] - G * W;
+    partial[c] = spring(f, carried, c, W, g);
+    partial[n + c] = spring(f, riding, c, W, g);
   }
   MPI_Allreduce(partial.data(), reactions.data(), rider_bit ? 2 * n : n, MPI_DOUBLE, MPI_SUM, world);
-  for (int c = 0; c < n; c++) rhs[c] = sums[c] - G * column_W[c] + (rider_bit ? reactions[n + c] : 0.0);   // F - G W + R
+  if (rider_bit)
+    for (int c = 0; c < n; c++) rhs[c] += reactions[n + c];
   if (driving()) {   // the start: the columns' accelerations are prescribed
     driven_accel(accel);
     iterations = 0;
@@ -394,22 +396,21 @@ void FixIceWater::post_force(int)
   // P_c + R_r, as a_c solves for F_c + R_r) and of the group's springs' reaction (reactions[c])
   for (int c = 0; c < n; c++) {
     const double share = accel[c] - (sums[c] - reactions[c]) / mass[c];
-    for (int j = start[c]; j < start[c + 1]; j++) f[order[j]][1] += carried.mass[j] * share;
+    for (int j = carried.first[c]; j < carried.first[c + 1]; j++) f[carried.list[j]][1] += carried.mass[j] * share;
   }
 }
 
-// the springs of the atoms list[first..last) toward their column's W beyond their slack, added to
-// f (an intact floe's atoms are all within it: f is touched only where one pulls); returns their
-// sum of kappa stretch (kappa = g m)
-double FixIceWater::spring(double **f, const std::vector<int> &list, const Binned &b, int first, int last, double W,
-                           double g)
+// the springs of column c's atoms of b toward the column's W beyond their slack, added to f (an
+// intact floe's atoms are all within it: f is touched only where one pulls); returns their sum of
+// kappa stretch (kappa = g m)
+double FixIceWater::spring(double **f, const Binned &b, int c, double W, double g)
 {
   double reaction = 0.0;
-  for (int j = first; j < last; j++) {
+  for (int j = b.first[c]; j < b.first[c + 1]; j++) {
     const double stretch = IceWater::slack_stretch(b.u[j] - W, b.gap[j]);
     if (stretch != 0.0) {
       const double pull = g * b.mass[j] * stretch;
-      f[list[j]][1] -= pull;
+      f[b.list[j]][1] -= pull;
       reaction += pull;
     }
   }

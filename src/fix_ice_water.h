@@ -53,13 +53,15 @@ class FixIceWater : public Fix {
   std::vector<double> sums;      // the sums over all ranks (post_force: F, sum m u)
   std::vector<double> reactions; // and of the springs' reactions (the group's, the riders')
   std::vector<double> rhs;       // per column: F - G W + the riders' reaction (post_force)
-  struct Binned { std::vector<double> mass, yref, gap, u; };   // per binned atom: m, y_ref, slack s d, u (post_force)
-  std::vector<int> order, start; // the group's local atoms by column (locate_atoms)
-  Binned carried;                // theirs, in that order
-  int rider_group, rider_bit;    // keyword riders: the group whose other atoms float on the columns (bit 0: none)
-  std::vector<int> rorder, rstart;   // the riders' local atoms by column
-  Binned riding;                 // theirs, in that order
-  std::vector<double> column_W;  // per column: W_c (post_force)
+  // local atoms by column (locate_atoms): those of column c are list[first[c]] .. list[first[c+1]-1],
+  // with, in that order, their m, y_ref, slack s d and u = y - y_ref (post_force)
+  struct Binned {
+    std::vector<int> first, list;
+    std::vector<double> mass, yref, gap, u;
+  };
+  Binned carried;                // the group's atoms
+  int rider_bit;                 // keyword riders: the group whose other atoms float on the columns (0: none)
+  Binned riding;                 // the riders
   int nlocated;                  // atom->nlocal then
   bigint located_build;          // neighbor->ncalls then
   int iterations;                // of the last solve
@@ -68,9 +70,8 @@ class FixIceWater : public Fix {
 
   int column_of(double xref) const;
   void locate_atoms();
-  void bin_atoms(bool riders, std::vector<int> &first, std::vector<int> &list, Binned &b) const;
-  static double spring(double **f, const std::vector<int> &list, const Binned &b, int first, int last, double W,
-                       double g);
+  void bin_atoms(bool riders, Binned &b) const;
+  static double spring(double **f, const Binned &b, int c, double W, double g);
   bool is_rider(int mask) const { return (mask & rider_bit) && !(mask & groupbit); }
   bool driving() const;
   void read_modes(const char *file);
