@@ -445,39 +445,42 @@ def section_bonds(bonds, length):
     return at[:-1][keep], at[1:][keep], counts[:-1][keep].astype(int)
 
 
+def midline_bins(centres, length):
+    """The bins of about 1 m (at least 8) along the periodic length that the floe's mid-line is
+    taken over: their number and each centre's bin."""
+    nb = max(8, int(length))
+    return nb, np.minimum((centres[:, 0] % length / length * nb).astype(int), nb - 1)
+
+
 def exaggerate(points, centres, factor, length):
     """points with their y moved by (factor - 1) w(x): w the floe's mid-line deflection at x,
     the mean y of the particle centres in 1 m bins along the periodic length, interpolated, less
     the mean of all (scripts/render-wave and paraview-wave.py: a deflection drawn `factor`
     times, spheres kept round)."""
-    nb = max(8, int(length))
+    nb, k = midline_bins(centres, length)
     mids = (np.arange(nb) + 0.5) * length / nb
-    k = np.minimum((centres[:, 0] % length / length * nb).astype(int), nb - 1)
     w = np.bincount(k, weights=centres[:, 1], minlength=nb) / np.maximum(np.bincount(k, minlength=nb), 1)
     out = np.array(points, dtype=float, copy=True)
     out[..., 1] += (factor - 1) * (np.interp(out[..., 0] % length, mids, w, period=length) - centres[:, 1].mean())
     return out
 
 
-def farthest_from_midline(vtp, length):
-    """The largest vertical distance [m] of a sphere's centre from the floe's mid-line in a frame's
-    particles part: the mid-line the median y of the centres in 1 m bins along the periodic
-    length (a piece that left the floe for good shows as metres; an intact floe as its half
-    thickness and its tilt)."""
-    pts, _ = read_vtp(vtp)
-    nb = max(8, int(length))
-    k = np.minimum((pts[:, 0] % length / length * nb).astype(int), nb - 1)
+def farthest_from_midline(pts, length):
+    """The largest vertical distance [m] of a sphere's centre (pts, N x 3) from the floe's mid-line:
+    the median y of the centres in 1 m bins along the periodic length (a piece that left the floe
+    for good shows as metres; an intact floe as its half thickness and its tilt)."""
+    nb, k = midline_bins(pts, length)
     mid = np.full(nb, np.nan)
     for b in np.unique(k):
         mid[b] = np.median(pts[k == b, 1])
     return float(np.abs(pts[:, 1] - mid[k]).max())
 
 
-def fragment_table(vtp, length):
-    """Fragments of a frame (the c_frag label of compute ice/fragments): rows (label, atoms,
-    length), largest first. Length: the x-extent of the fragment's centres on the periodic floe
-    (the circle of circumference `length` less its largest empty gap) plus its mean diameter."""
-    pts, (lab, rad) = read_vtp(vtp, ("c_frag", "radius"))
+def fragment_table(pts, lab, rad, length):
+    """Fragments of a frame from its centres (N x 3), the c_frag labels of compute ice/fragments
+    and the radii (read_vtp of its particles part): rows (label, atoms, length), largest first.
+    Length: the x-extent of the fragment's centres on the periodic floe (the circle of
+    circumference `length` less its largest empty gap) plus its mean diameter."""
     x = pts[:, 0] % length
     lab = lab.astype(int)
     rows = []
@@ -524,7 +527,8 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
         raise Unfinished(str(e))
     if not last:
         raise Unfinished("%s: no frames in run.pvd" % run)
-    frag = fragment_table(last[0].parts["particles"], L)
+    pts, (lab, rad) = read_vtp(last[0].parts["particles"], ("c_frag", "radius"))   # read once, for both
+    frag = fragment_table(pts, lab, rad, L)
     ic.write_text(os.path.join(run, "fragments.txt"),
                   "# fragments at tau = %.3f (compute ice/fragments): label atoms length[m]\n" % tau
                   + "".join("%d %d %.4f\n" % row for row in frag))
@@ -546,7 +550,7 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
            "fragment_length_per_atom": float((lengths * atoms).sum() / atoms.sum()),
            "fragment_length_median_multi": float(np.median(lengths[atoms > 1])) if (atoms > 1).any() else None,
            "largest_fragment_atoms": int(atoms.max()), "largest_fragment_length": float(lengths.max()),
-           "farthest_from_midline_m": farthest_from_midline(last[0].parts["particles"], L),
+           "farthest_from_midline_m": farthest_from_midline(pts, L),
            "dt_over_dt_crit": max(ratio) if ratio else None,
            "dt_over_dt_closed": max(closed) if closed else None, "loop_s": sum(t for t, _ in loops), "wall_s": wall}
     wave = os.path.join(run, "wave.txt")
