@@ -22,7 +22,7 @@ energy: the same wave over 10 periods with the water (rho_w = 1025) and without 
         contact law at a quarter of the decks' step, 3.1e-6 s (4.7e-6 measured), and its drift
         smaller than at the decks' step by more than 2 times (17 measured): what the seed's
         contacts add at the decks' step (8.2e-5) is their switch at the bonded pairs' rest length
-        and falls about as dt (docs/wave-cases.md, "Its energy").
+        and falls with dt (docs/wave-cases.md, "Its energy").
 sea:    'start modes FILE' (the irregular sea of scripts/jonswap): a file holding the travelling
         wave's one mode gives the same run as 'start travelling' to round-off; two modes (k2 and
         2 k2, phase 0.7 on the first) start as their sum: just after tau = 0 the amplitude on
