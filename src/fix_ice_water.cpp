@@ -49,6 +49,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 #include <string>
 #include "atom.h"
 #include "comm.h"
@@ -59,6 +60,7 @@
 #include "ice_args.h"
 #include "ice_restart_section.h"
 #include "ice_water_columns.h"
+#include "ice_water_exchange.h"
 #include "modify.h"
 #include "neighbor.h"
 #include "update.h"
@@ -278,9 +280,13 @@ void FixIceWater::build_columns()
       error->all(FLERR, msg);
     }
   columns->set_masses(mass);
-  partial.assign(2 * n, 0.0);   // F, sum m u; then the springs' reactions (the group's, the riders')
   sums.assign(2 * n, 0.0);
-  reactions.assign(2 * n, 0.0);
+  own_rhs.assign(n, 0.0);
+  group_reaction.assign(n, 0.0);
+  rider_reaction.assign(n, 0.0);
+  work.assign(n, 0.0);
+  ulo.assign(n, 0.0);
+  uhi.assign(n, 0.0);
   rhs.assign(n, 0.0);
   mode_cos.resize(modes.size() * n);
   mode_sin.resize(modes.size() * n);
@@ -314,6 +320,7 @@ void FixIceWater::locate_atoms()
   }
   bin_atoms(false, carried);
   bin_atoms(true, riding);
+  exchange.reset();   // planned again (post_force) once the columns' masses are checked
   nlocated = nlocal;
   located_build = neighbor->ncalls;
 }
@@ -344,42 +351,61 @@ void FixIceWater::bin_atoms(bool riders, Binned &b) const
     b.yref[j] = xref[list[j]][1];
     b.gap[j] = slack * 2.0 * atom->radius[list[j]];
   }
+  b.least_gap.assign(n, 0.0);
+  for (int c = 0; c < n; c++)
+    if (first[c + 1] > first[c]) b.least_gap[c] = *std::min_element(b.gap.begin() + first[c], b.gap.begin() + first[c + 1]);
 }
 
-// The columns' sums go to every rank in two messages: per column this rank's part of F and of
-// sum m u (W_c), then, with W_c known, of the springs' reactions (the riders', which join F in
-// the solve, and the group's, spread over their column).
+// The columns' sums go to every rank in two messages (src/ice_water_exchange.h): the sums F and
+// sum m u (W_c) of the columns that several ranks hold atoms of, then, with W_c known, each
+// column's F - G W from its owner and the springs' reactions (the riders', which join F in the
+// solve, and the group's, spread over their column).
 void FixIceWater::post_force(int)
 {
   locate_atoms();
+  if (!exchange) plan_exchange();
   double **x = atom->x, **f = atom->f;
   const int n = columns->size();
   const double G = columns->stiffness();
-  // the sums in registers (no chain of stores and loads per column); each atom's u = y - y_ref kept
-  // in its binned order, for the springs
-  for (int c = 0; c < n; c++) {
-    double force = 0.0, moment = 0.0;
+  double *F = sums.data(), *mu = F + n;
+  // this rank's part of F and sum m u per column, in registers (no chain of stores and loads per
+  // column); each atom's u = y - y_ref kept in its binned order, for the springs
+  for (int c : exchange->held()) {
+    double force = 0.0, moment = 0.0, lo = INFINITY, hi = -INFINITY;
     for (int j = carried.first[c]; j < carried.first[c + 1]; j++) {
       force += f[carried.list[j]][1];
       const double u = carried.u[j] = x[carried.list[j]][1] - carried.yref[j];
       moment += carried.mass[j] * u;
+      lo = u < lo ? u : lo;
+      hi = u > hi ? u : hi;
     }
-    partial[c] = force;
-    partial[n + c] = moment;
+    F[c] = force;
+    mu[c] = moment;
+    ulo[c] = lo;
+    uhi[c] = hi;
   }
   for (size_t j = 0; j < riding.list.size(); j++) riding.u[j] = x[riding.list[j]][1] - riding.yref[j];
-  MPI_Allreduce(partial.data(), sums.data(), 2 * n, MPI_DOUBLE, MPI_SUM, world);
+  exchange->pack1(F, mu, send);
+  recv.resize(exchange->total1());
+  MPI_Allgatherv(send.data(), int(send.size()), MPI_DOUBLE, recv.data(), exchange->count1().data(),
+                 exchange->disp1().data(), MPI_DOUBLE, world);
+  exchange->unpack1(recv.data(), F, mu);
   // F - G W, the springs beyond the slack, -kappa_i stretch(u_i - W_c), and this rank's part of
   // their reactions; the riders' joins the right-hand side (F - G W + R)
-  for (int c = 0; c < n; c++) {
-    const double W = sums[n + c] / mass[c], g = G / mass[c];
-    rhs[c] = sums[c] - G * W;
-    partial[c] = spring(f, carried, c, W, g);
-    partial[n + c] = spring(f, riding, c, W, g);
+  for (int c : exchange->held()) {
+    const double W = mu[c] / mass[c], g = G / mass[c];
+    own_rhs[c] = F[c] - G * W;
+    // no atom beyond its slack if the column's range of u is within its least slack of W (an
+    // intact column; a difference is monotonic in its operand, so this holds for each atom)
+    const bool within = uhi[c] - W <= carried.least_gap[c] && W - ulo[c] <= carried.least_gap[c];
+    group_reaction[c] = within ? 0.0 : spring(f, carried, c, W, g);
+    rider_reaction[c] = spring(f, riding, c, W, g);
   }
-  MPI_Allreduce(partial.data(), reactions.data(), rider_bit ? 2 * n : n, MPI_DOUBLE, MPI_SUM, world);
-  if (rider_bit)
-    for (int c = 0; c < n; c++) rhs[c] += reactions[n + c];
+  exchange->pack2(own_rhs.data(), rider_reaction.data(), group_reaction.data(), send);
+  recv.resize(exchange->total2());
+  MPI_Allgatherv(send.data(), int(send.size()), MPI_DOUBLE, recv.data(), exchange->count2().data(),
+                 exchange->disp2().data(), MPI_DOUBLE, world);
+  exchange->unpack2(recv.data(), rhs.data(), group_reaction.data(), work.data());
   if (driving()) {   // the start: the columns' accelerations are prescribed
     driven_accel(accel);
     iterations = 0;
@@ -393,10 +419,27 @@ void FixIceWater::post_force(int)
     error->all(FLERR, msg);
   }
   // each atom's share of its column's water force P_c = M_c a_c - F_c (with the riders' reaction R_r:
-  // P_c + R_r, as a_c solves for F_c + R_r) and of the group's springs' reaction (reactions[c])
-  for (int c = 0; c < n; c++) {
-    const double share = accel[c] - (sums[c] - reactions[c]) / mass[c];
+  // P_c + R_r, as a_c solves for F_c + R_r) and of the group's springs' reaction
+  for (int c : exchange->held()) {
+    const double share = accel[c] - (F[c] - group_reaction[c]) / mass[c];
     for (int j = carried.first[c]; j < carried.first[c + 1]; j++) f[carried.list[j]][1] += carried.mass[j] * share;
+  }
+}
+
+// which columns this rank holds atoms of, told to every rank (after each binning): the layout
+// of post_force's messages
+void FixIceWater::plan_exchange()
+{
+  const int n = columns->size();
+  std::vector<int> mine(n), holds(n * comm->nprocs);
+  for (int c = 0; c < n; c++)
+    mine[c] = (carried.first[c + 1] > carried.first[c] ? IceWater::CARRIED : 0) |
+              (riding.first[c + 1] > riding.first[c] ? IceWater::RIDING : 0);
+  MPI_Allgather(mine.data(), n, MPI_INT, holds.data(), n, MPI_INT, world);
+  try {
+    exchange.reset(new IceWater::Exchange(holds, comm->nprocs, n, comm->me));
+  } catch (const std::invalid_argument &) {   // the same on every rank: they all hold `holds`
+    error->all(FLERR, "Fix ice/water: a column holds no atom of the group (atoms deleted?); use fewer columns");
   }
 }
 

@@ -15,7 +15,7 @@ FixStyle(ice/water,FixIceWater)
 #include <vector>
 #include "fix.h"
 
-namespace IceWater { class Columns; }
+namespace IceWater { class Columns; class Exchange; }
 
 namespace LAMMPS_NS {
 
@@ -49,15 +49,18 @@ class FixIceWater : public Fix {
   double length, xlo, width;     // the periodic length, its start, a column's width
   std::vector<double> mass;      // per column
   std::vector<double> accel;     // the columns' accelerations of the last solve (the next start)
-  std::vector<double> partial;   // this rank's part of the sums (post_force)
-  std::vector<double> sums;      // the sums over all ranks (post_force: F, sum m u)
-  std::vector<double> reactions; // and of the springs' reactions (the group's, the riders')
-  std::vector<double> rhs;       // per column: F - G W + the riders' reaction (post_force)
+  // per column (post_force), of the columns this rank holds: F and sum m u (this rank's part, then
+  // all ranks'), its owner's F - G W, the springs' reactions (the group's: then all ranks');
+  // of every column: F - G W + the riders' reaction; the messages (their layout: exchange)
+  std::vector<double> sums, own_rhs, group_reaction, rider_reaction, work, rhs, send, recv;
+  std::vector<double> ulo, uhi;  // per column this rank holds: the least and the largest u of its group's atoms
+  std::unique_ptr<IceWater::Exchange> exchange;
   // local atoms by column (locate_atoms): those of column c are list[first[c]] .. list[first[c+1]-1],
-  // with, in that order, their m, y_ref, slack s d and u = y - y_ref (post_force)
+  // with, in that order, their m, y_ref, slack s d and u = y - y_ref (post_force); per column the
+  // least slack of its atoms here
   struct Binned {
     std::vector<int> first, list;
-    std::vector<double> mass, yref, gap, u;
+    std::vector<double> mass, yref, gap, u, least_gap;
   };
   Binned carried;                // the group's atoms
   int rider_bit;                 // keyword riders: the group whose other atoms float on the columns (0: none)
@@ -70,6 +73,7 @@ class FixIceWater : public Fix {
 
   int column_of(double xref) const;
   void locate_atoms();
+  void plan_exchange();
   void bin_atoms(bool riders, Binned &b) const;
   static double spring(double **f, const Binned &b, int c, double W, double g);
   bool is_rider(int mask) const { return (mask & rider_bit) && !(mask & groupbit); }

@@ -4,10 +4,11 @@
 still:  a flat floe at rest on still water stays at rest: every |v_y| below 1e-9 m/s over 10 s
         (tests/decks/still_water.in; a wrong reference or a mean force would move it); a
         reference fix store/state that refreshes (N = 10) stops the deck with a message.
-ranks:  an elastic free wave (1 mm, k2 = 0.6 1/m, no friction) on 1 and 2 ranks: the wave's
-        amplitude on cos and sin (wave.txt) and the energy of ice and water agree to round-off
-        (1e-9 of the amplitude and of the energy) to tau = 0.5, 1100 steps (the columns are
-        reduced over the ranks; every rank solves the same system). Later the two runs part: the
+ranks:  an elastic free wave (1 mm, k2 = 0.6 1/m, no friction) on 1 rank and on 2, 3 and 4 (the
+        last two oversubscribed): the wave's amplitude on cos and sin (wave.txt) and the energy of
+        ice and water agree to round-off (1e-9 of the amplitude and of the energy) to tau = 0.5,
+        1100 steps (the ranks send each other the sums of the columns they share and each owned
+        column's right-hand side; every rank solves the same system). Later the runs part: the
         contacts that open and close amplify the round-off (about 20x per 0.35 tau, the same on
         the dry floe, rho_w = 1e-6), to 0.5 % of the amplitude by tau = 4.
 energy: the same wave over 10 periods with the water (rho_w = 1025) and without (rho_w = 1e-6):
@@ -216,12 +217,15 @@ def wave(name, np_=1, tau_end=4, **extra):
 
 
 if mode == "ranks":
-    one, two = wave("np1", tau_end=1), wave("np2", np_=2, tau_end=1)
-    lmp.check(one.shape == two.shape and len(one) > 20, "the same rows of wave.txt (%d)" % len(one))
+    one = wave("np1", tau_end=1)
     early = one[:, 0] <= 0.5
-    da = np.abs(one[early, 1:3] - two[early, 1:3]).max() / 0.001
-    de = np.abs(one[early, 3] - two[early, 3]).max() / one[0, 3]
-    lmp.check(da < 1e-9 and de < 1e-9, "1 vs 2 ranks to tau = 0.5: amplitudes agree to %.2g A2, energies to %.2g" % (da, de))
+    for ranks in (2, 3, 4):   # 3 and 4 oversubscribed: columns shared by 3 or 4 subdomains' edges
+        other = wave("np%d" % ranks, np_=ranks, tau_end=1)
+        lmp.check(one.shape == other.shape and len(one) > 20, "the same rows of wave.txt (%d)" % len(one))
+        da = np.abs(one[early, 1:3] - other[early, 1:3]).max() / 0.001
+        de = np.abs(one[early, 3] - other[early, 3]).max() / one[0, 3]
+        lmp.check(da < 1e-9 and de < 1e-9, "1 vs %d ranks to tau = 0.5: amplitudes agree to %.2g A2, energies to %.2g"
+                  % (ranks, da, de))
 elif mode == "energy":
     wet, dry = wave("wet", tau_end=20), wave("dry", tau_end=20, rho_w=1e-6)
     drift_wet = np.abs(wet[:, 3] - wet[0, 3]).max() / wet[0, 3]

@@ -1,7 +1,8 @@
 // Unit tests of the water under the floe's columns (src/ice_water_columns.h): the added-mass
 // operator against the dense matrix of its definition (a sum over modes, no FFT), the implicit
 // solve against a dense Cholesky solve (Eigen), the energies against their closed forms on a
-// single mode, and a mass-spring column system's free oscillation against omega^2 = G/(M + K_n).
+// single mode, a mass-spring column system's free oscillation against omega^2 = G/(M + K_n), and
+// the ranks' messages (src/ice_water_exchange.h) against the sums over all ranks done densely.
 #include <gtest/gtest.h>
 #include <Eigen/Dense>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <stdexcept>
 #include <vector>
 #include "ice_water_columns.h"
+#include "ice_water_exchange.h"
 
 using namespace IceWater;
 
@@ -162,4 +164,80 @@ TEST(WaterColumns, SlackSpringIsTheDerivativeOfItsEnergy)
   EXPECT_DOUBLE_EQ(slack_energy(-0.35, gap), 0.03125);
   EXPECT_DOUBLE_EQ(slack_stretch(0.35, 0.0), 0.35);   // no slack: the plain spring
   EXPECT_NEAR(slack_stretch(0.1 + 1e-12, gap), 0.0, 2e-12);   // continuous at the edge
+}
+
+// P ranks in one process: each holds random columns (every column carried by one rank at least,
+// some by several, riders here and there) with random parts of F, sum m u and the reactions; the
+// messages are put together as MPI_Allgatherv would. Every rank must end with the right-hand side
+// F - G W + R of every column, and F, sum m u and the group's reaction of each column it holds,
+// as the sums over all ranks (rank order, from 0: to the bit); on one or two ranks these are the
+// sums an all-reduce gives, to the bit.
+TEST(WaterColumns, RanksExchangeWhatTheirColumnsNeed)
+{
+  const int n = 40;
+  const double G = 3.0;
+  std::mt19937 gen(7);
+  std::uniform_real_distribution<double> value(-1.0, 1.0), chance(0.0, 1.0);
+  for (int ranks : {1, 2, 3, 5}) {
+    std::vector<int> holds(ranks * n, 0);
+    for (int c = 0; c < n; c++) {
+      holds[(c * ranks / n) * n + c] |= CARRIED;   // the rank whose subdomain it lies in
+      for (int r = 0; r < ranks; r++) {
+        if (chance(gen) < 0.15) holds[r * n + c] |= CARRIED;   // an edge's or a drifted piece's atoms
+        if (chance(gen) < 0.2) holds[r * n + c] |= RIDING;
+      }
+    }
+    std::vector<std::vector<double>> F(ranks, std::vector<double>(n, 0.0)), mu = F, group = F, rider = F;
+    for (int r = 0; r < ranks; r++)
+      for (int c = 0; c < n; c++) {
+        if (holds[r * n + c] & CARRIED) F[r][c] = value(gen), mu[r][c] = value(gen), group[r][c] = value(gen);
+        if (holds[r * n + c] & RIDING) rider[r][c] = value(gen);
+      }
+    std::vector<double> mass(n);
+    for (double &m : mass) m = 1.0 + chance(gen);
+    // the dense reference: every part of every rank added in rank order
+    std::vector<double> Fs(n, 0.0), mus(n, 0.0), groups(n, 0.0), riders(n, 0.0), rhs(n);
+    for (int r = 0; r < ranks; r++)
+      for (int c = 0; c < n; c++) {
+        Fs[c] += F[r][c];
+        mus[c] += mu[r][c];
+        groups[c] += group[r][c];
+        riders[c] += rider[r][c];
+      }
+    for (int c = 0; c < n; c++) rhs[c] = (Fs[c] - G * (mus[c] / mass[c])) + riders[c];
+    std::vector<Exchange> plans;
+    for (int me = 0; me < ranks; me++) plans.emplace_back(holds, ranks, n, me);
+    std::vector<double> all, send;
+    for (int me = 0; me < ranks; me++) {   // message 1
+      plans[me].pack1(F[me].data(), mu[me].data(), send);
+      ASSERT_EQ(int(send.size()), plans[0].count1()[me]);
+      all.insert(all.end(), send.begin(), send.end());
+    }
+    ASSERT_EQ(int(all.size()), plans[0].total1());
+    std::vector<std::vector<double>> own(ranks, std::vector<double>(n, 0.0));
+    for (int me = 0; me < ranks; me++) {
+      plans[me].unpack1(all.data(), F[me].data(), mu[me].data());
+      for (int c : plans[me].held()) {
+        EXPECT_EQ(F[me][c], Fs[c]);
+        EXPECT_EQ(mu[me][c], mus[c]);
+        own[me][c] = F[me][c] - G * (mu[me][c] / mass[c]);
+      }
+    }
+    all.clear();
+    for (int me = 0; me < ranks; me++) {   // message 2
+      plans[me].pack2(own[me].data(), rider[me].data(), group[me].data(), send);
+      ASSERT_EQ(int(send.size()), plans[0].count2()[me]);
+      all.insert(all.end(), send.begin(), send.end());
+    }
+    int held = 0;
+    for (int me = 0; me < ranks; me++) {
+      std::vector<double> got(n, NAN), work(n);
+      plans[me].unpack2(all.data(), got.data(), group[me].data(), work.data());
+      for (int c = 0; c < n; c++) EXPECT_EQ(got[c], rhs[c]) << ranks << " ranks, rank " << me << ", column " << c;
+      for (int c : plans[me].held()) EXPECT_EQ(group[me][c], groups[c]);
+      held += plans[me].held().size();
+    }
+    EXPECT_GT(held, ranks > 1 ? n : n - 1);   // some columns were shared
+    EXPECT_THROW(Exchange(std::vector<int>(ranks * n, RIDING), ranks, n, 0), std::invalid_argument);
+  }
 }
