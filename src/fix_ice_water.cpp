@@ -427,18 +427,26 @@ void FixIceWater::post_force(int)
 }
 
 // which columns this rank holds atoms of, told to every rank (after each binning): the layout
-// of post_force's messages
+// of post_force's messages; a list of (column, what it holds) a rank, not a flag per column
 void FixIceWater::plan_exchange()
 {
-  const int n = columns->size();
-  std::vector<int> mine(n), holds(n * comm->nprocs);
-  for (int c = 0; c < n; c++)
-    mine[c] = (carried.first[c + 1] > carried.first[c] ? IceWater::CARRIED : 0) |
-              (riding.first[c + 1] > riding.first[c] ? IceWater::RIDING : 0);
-  MPI_Allgather(mine.data(), n, MPI_INT, holds.data(), n, MPI_INT, world);
+  const int n = columns->size(), ranks = comm->nprocs;
+  std::vector<int> mine;
+  for (int c = 0; c < n; c++) {
+    const int bits = (carried.first[c + 1] > carried.first[c] ? IceWater::CARRIED : 0) |
+                     (riding.first[c + 1] > riding.first[c] ? IceWater::RIDING : 0);
+    if (bits) mine.insert(mine.end(), {c, bits});
+  }
+  std::vector<int> count(ranks), offset(ranks, 0);
+  const int size = mine.size();
+  MPI_Allgather(&size, 1, MPI_INT, count.data(), 1, MPI_INT, world);
+  for (int r = 1; r < ranks; r++) offset[r] = offset[r - 1] + count[r - 1];
+  std::vector<int> entries(offset[ranks - 1] + count[ranks - 1]);
+  MPI_Allgatherv(mine.data(), size, MPI_INT, entries.data(), count.data(), offset.data(), MPI_INT, world);
+  for (int &c : count) c /= 2;   // pairs
   try {
-    exchange.reset(new IceWater::Exchange(holds, comm->nprocs, n, comm->me));
-  } catch (const std::invalid_argument &) {   // the same on every rank: they all hold `holds`
+    exchange.reset(new IceWater::Exchange(count, entries, n, comm->me));
+  } catch (const std::invalid_argument &) {   // the same on every rank: they all hold `entries`
     error->all(FLERR, "Fix ice/water: a column holds no atom of the group (atoms deleted?); use fewer columns");
   }
 }

@@ -13,8 +13,11 @@
      message 2: per column its owner sends F - G W; per column with riders, each rank holding
                 them sends their springs' reaction; per shared column, each rank carrying atoms
                 of it sends the group's springs' reaction.
-   Each message is a few values per column a rank owns (n / P of them on P ranks, not n), small
-   enough to go at once (MPI's eager limit) where an all-reduce of 2 n values is not. The parts
+   Message 1 is two values per shared column a rank carries; message 2 one per column it owns
+   (n / P of them on P ranks), has riders in or shares: small enough to go at once (MPI's eager
+   limit) where the all-reduces of 2 n values used before are not. The ranks learn the layout
+   from each other's lists of (column, Holds) after each neighbor build: of order n values in
+   all, not ranks x n. The parts
    are added in rank order, the same on every rank, from zero: with one or two ranks every sum is
    the one an all-reduce gives, to the bit. */
 
@@ -30,28 +33,41 @@ enum Holds { CARRIED = 1, RIDING = 2 };   // what a rank holds of a column: the 
 
 class Exchange {
  public:
-  // holds[r n + c]: the Holds bits of rank r in column c, for `ranks` ranks and n columns; `me`
-  // this rank. Every column must be carried by some rank (its mass > 0).
-  Exchange(const std::vector<int> &holds, int ranks, int n, int me) :
-    ranks_(ranks), n_(n), me_(me), shared_of_(ranks), owned_of_(ranks), riding_of_(ranks),
-    count1_(ranks), disp1_(ranks), count2_(ranks), disp2_(ranks)
+  // pairs[r]: rank r's columns with what it holds of each, (column, Holds bits) in increasing
+  // column order, bits != 0 (the columns it holds no atom of are left out), flat: 2 pairs[r]
+  // values of `entries` for each rank in turn; n columns; `me` this rank. Every column must be
+  // carried by some rank (its mass > 0). Memory: of order n + the ranks' entries, not ranks x n.
+  Exchange(const std::vector<int> &pairs, const std::vector<int> &entries, int n, int me) :
+    ranks_(pairs.size()), n_(n), me_(me), shared_of_(ranks_), owned_of_(ranks_), riding_of_(ranks_),
+    count1_(ranks_), disp1_(ranks_), count2_(ranks_), disp2_(ranks_)
   {
-    if (int(holds.size()) != ranks * n || me < 0 || me >= ranks) throw std::invalid_argument("holds: ranks x n values");
-    for (int c = 0; c < n; c++) {
-      int holders = 0, owner = -1;
-      for (int r = 0; r < ranks; r++) {
-        holders += holds[r * n + c] != 0;
-        if (owner < 0 && (holds[r * n + c] & CARRIED)) owner = r;
+    if (me < 0 || me >= ranks_) throw std::invalid_argument("me: not a rank");
+    std::vector<int> holders(n, 0), owner(n, -1);
+    size_t e = 0;
+    for (int r = 0; r < ranks_; e += 2 * pairs[r], r++) {
+      if (pairs[r] < 0 || e + 2 * pairs[r] > entries.size()) throw std::invalid_argument("entries: too few");
+      for (int j = 0; j < pairs[r]; j++) {
+        const int c = entries[e + 2 * j], bits = entries[e + 2 * j + 1];
+        if (c < 0 || c >= n || bits <= 0 || bits > (CARRIED | RIDING) || (j && c <= entries[e + 2 * j - 2]))
+          throw std::invalid_argument("entries: a column out of range or order, or no bits");
+        holders[c]++;
+        if (owner[c] < 0 && (bits & CARRIED)) owner[c] = r;
       }
-      if (owner < 0) throw std::invalid_argument("a column that no rank carries");
-      owned_of_[owner].push_back(c);
-      for (int r = 0; r < ranks; r++) {
-        if (holds[r * n + c] & RIDING) riding_of_[r].push_back(c);
-        if (holders > 1 && (holds[r * n + c] & CARRIED)) shared_of_[r].push_back(c);
-      }
-      if (holds[me * n + c]) held_.push_back(c);
     }
-    for (int r = 0, d1 = 0, d2 = 0; r < ranks; r++) {
+    if (e != entries.size()) throw std::invalid_argument("entries: too many");
+    for (int c = 0; c < n; c++) {
+      if (owner[c] < 0) throw std::invalid_argument("a column that no rank carries");
+      owned_of_[owner[c]].push_back(c);
+    }
+    e = 0;
+    for (int r = 0; r < ranks_; e += 2 * pairs[r], r++)
+      for (int j = 0; j < pairs[r]; j++) {
+        const int c = entries[e + 2 * j], bits = entries[e + 2 * j + 1];
+        if (bits & RIDING) riding_of_[r].push_back(c);
+        if (holders[c] > 1 && (bits & CARRIED)) shared_of_[r].push_back(c);
+        if (r == me) held_.push_back(c);
+      }
+    for (int r = 0, d1 = 0, d2 = 0; r < ranks_; r++) {
       count1_[r] = 2 * shared_of_[r].size();
       count2_[r] = owned_of_[r].size() + riding_of_[r].size() + shared_of_[r].size();
       disp1_[r] = d1;

@@ -47,7 +47,8 @@ riders: a flat floe at rest with its rattlers lifted 2 m (tests/decks/riders.in)
         smallest of them, at rest, lie beyond their slack from W_c = m 2 m / M_c too), and all
         atoms together feel -G W_c to 1e-9 (the springs' reactions spread over the column; with the
         rattlers lifted, 0: their reaction joins the column's force); slack 1 and the lifted atom
-        also on 2 ranks (the second reduction); with no atom outside
+        also on 2 and 3 ranks (the atom in column 3, which the edge of 3 ranks' subdomains at L/3
+        cuts: its W_c, F_c and springs' reaction summed over two ranks); with no atom outside
         the fix's group among the riders ('riders floe') no force acts on them (they would stay up: the defect of a floe whose pieces left it for good);
         a riders group that does not exist stops the fix with its name.
 restart: the free wave to tau = 1 with a restart file at its end, continued one frame by
@@ -115,7 +116,7 @@ if mode == "riders":
     G = 1025.0 * 9.81 * (L / 10) * 0.1   # rho_w g S, S = L/N x D
     kappa = G * mass / M[column]
     lmp.check((~bonded).sum() > 0, "the packing has %d rattlers" % (~bonded).sum())
-    for slack, ranks in ((1.0, 1), (0.0, 1), (0.4, 1), (1.0, 2)):
+    for slack, ranks in ((1.0, 1), (0.0, 1), (0.4, 1), (1.0, 2), (1.0, 3)):
         stretch = 2.0 - slack * atoms[~bonded, 3]   # DY beyond s d (W_c = 0: the floe is at rest)
         force, energy = -(kappa[~bonded] * stretch).sum(), 0.5 * (kappa[~bonded] * stretch ** 2).sum()
         _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "slack": "slack %g" % slack}, np=ranks)
@@ -138,13 +139,19 @@ if mode == "riders":
               "energy %g J" % (row["fr"], row["water[1]"]))
     # a bonded atom of the floe lifted 2 m (its bonds break): the column's displacement W_c = m DY / M_c
     # moves with it, buoyancy G W_c^2 / 2 plus its spring beyond the slack
-    one = int(np.flatnonzero(bonded)[len(bonded) // 2])
+    # in column 3 (x from 0.3 L to 0.4 L), which the edge of 3 ranks' subdomains at L / 3 cuts: on 3
+    # ranks its springs' reaction and W_c are sums over two ranks
+    three = np.flatnonzero(bonded & (column == 3))
+    one = int(three[len(three) // 2])
+    lmp.check((atoms[three, 0] < L / 3).any() and (atoms[three, 0] >= L / 3).any(),
+              "column 3's bonded atoms lie on both sides of x = L/3 (%d, %d)"
+              % ((atoms[three, 0] < L / 3).sum(), (atoms[three, 0] >= L / 3).sum()))
     W = 2.0 * mass[one] / M[column[one]]
     delta = np.where(np.arange(len(atoms)) == one, 2.0, 0.0) - W   # u - W_c of the column's atoms
     stretch = np.sign(delta) * np.maximum(np.abs(delta) - atoms[:, 3], 0.0)
     mine = column == column[one]   # its carried atoms and its riders
     energy = 0.5 * G * W * W + 0.5 * (kappa[mine] * stretch[mine] ** 2).sum()
-    for ranks in (1, 2):
+    for ranks in (1, 2, 3):
         _, text = lmp.run("tests/decks/riders.in", {"specimen": spec, "lift": "one", "one": one + 1}, np=ranks)
         e0, total = lmp.thermo(text)[0]["water[1]"], lmp.thermo(text)[0]["fall"]
         lmp.check(abs(e0 / energy - 1) < 1e-6, "%d rank(s), a bonded atom lifted 2 m: the water's energy %.8g J against "

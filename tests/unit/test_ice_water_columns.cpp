@@ -166,78 +166,135 @@ TEST(WaterColumns, SlackSpringIsTheDerivativeOfItsEnergy)
   EXPECT_NEAR(slack_stretch(0.1 + 1e-12, gap), 0.0, 2e-12);   // continuous at the edge
 }
 
-// P ranks in one process: each holds random columns (every column carried by one rank at least,
-// some by several, riders here and there) with random parts of F, sum m u and the reactions; the
-// messages are put together as MPI_Allgatherv would. Every rank must end with the right-hand side
-// F - G W + R of every column, and F, sum m u and the group's reaction of each column it holds,
-// as the sums over all ranks (rank order, from 0: to the bit); on one or two ranks these are the
-// sums an all-reduce gives, to the bit.
+namespace {
+
+// the Exchange of rank `me` from what every rank holds of each column (holds[r n + c]), as
+// fix ice/water gathers it: per rank its (column, bits) pairs
+Exchange plan(const std::vector<int> &holds, int ranks, int n, int me)
+{
+  std::vector<int> pairs(ranks, 0), entries;
+  for (int r = 0; r < ranks; r++)
+    for (int c = 0; c < n; c++)
+      if (holds[r * n + c]) {
+        pairs[r]++;
+        entries.insert(entries.end(), {c, holds[r * n + c]});
+      }
+  return Exchange(pairs, entries, n, me);
+}
+
+// P ranks in one process, holding columns as given: their parts of F, sum m u and the reactions
+// random; the messages put together as MPI_Allgatherv would. Every rank must hold exactly the
+// columns it has atoms of, and end with the right-hand side F - G W + R of every column, and F,
+// sum m u and the group's reaction of each column it holds, as the sums over all ranks (rank
+// order, from 0: to the bit); on one or two ranks these are the sums an all-reduce gives, to the
+// bit. Returns how many columns were held by more than one rank.
+int check_exchange(const std::vector<int> &holds, int ranks, int n, std::mt19937 &gen)
+{
+  const double G = 3.0;
+  std::uniform_real_distribution<double> value(-1.0, 1.0), chance(0.0, 1.0);
+  std::vector<std::vector<double>> F(ranks, std::vector<double>(n, 0.0)), mu = F, group = F, rider = F;
+  for (int r = 0; r < ranks; r++)
+    for (int c = 0; c < n; c++) {
+      if (holds[r * n + c] & CARRIED) F[r][c] = value(gen), mu[r][c] = value(gen), group[r][c] = value(gen);
+      if (holds[r * n + c] & RIDING) rider[r][c] = value(gen);
+    }
+  std::vector<double> mass(n);
+  for (double &m : mass) m = 1.0 + chance(gen);
+  // the dense reference: every part of every rank added in rank order
+  std::vector<double> Fs(n, 0.0), mus(n, 0.0), groups(n, 0.0), riders(n, 0.0), rhs(n);
+  for (int r = 0; r < ranks; r++)
+    for (int c = 0; c < n; c++) {
+      Fs[c] += F[r][c];
+      mus[c] += mu[r][c];
+      groups[c] += group[r][c];
+      riders[c] += rider[r][c];
+    }
+  for (int c = 0; c < n; c++) rhs[c] = (Fs[c] - G * (mus[c] / mass[c])) + riders[c];
+  std::vector<Exchange> plans;
+  for (int me = 0; me < ranks; me++) plans.push_back(plan(holds, ranks, n, me));
+  int shared = 0;
+  for (int c = 0; c < n; c++) {
+    int holders = 0;
+    for (int r = 0; r < ranks; r++) holders += holds[r * n + c] != 0;
+    shared += holders > 1;
+  }
+  for (int me = 0; me < ranks; me++) {   // the columns it has atoms of, carried or riding
+    std::vector<int> mine;
+    for (int c = 0; c < n; c++)
+      if (holds[me * n + c]) mine.push_back(c);
+    EXPECT_EQ(plans[me].held(), mine) << ranks << " ranks, rank " << me;
+  }
+  std::vector<double> all, send;
+  for (int me = 0; me < ranks; me++) {   // message 1
+    plans[me].pack1(F[me].data(), mu[me].data(), send);
+    EXPECT_EQ(int(send.size()), plans[0].count1()[me]);
+    all.insert(all.end(), send.begin(), send.end());
+  }
+  EXPECT_EQ(int(all.size()), plans[0].total1());
+  std::vector<std::vector<double>> own(ranks, std::vector<double>(n, 0.0));
+  for (int me = 0; me < ranks; me++) {
+    plans[me].unpack1(all.data(), F[me].data(), mu[me].data());
+    for (int c : plans[me].held()) {
+      EXPECT_EQ(F[me][c], Fs[c]);
+      EXPECT_EQ(mu[me][c], mus[c]);
+      own[me][c] = F[me][c] - G * (mu[me][c] / mass[c]);
+    }
+  }
+  all.clear();
+  for (int me = 0; me < ranks; me++) {   // message 2
+    plans[me].pack2(own[me].data(), rider[me].data(), group[me].data(), send);
+    EXPECT_EQ(int(send.size()), plans[0].count2()[me]);
+    all.insert(all.end(), send.begin(), send.end());
+  }
+  EXPECT_EQ(int(all.size()), plans[0].total2());
+  for (int me = 0; me < ranks; me++) {
+    std::vector<double> got(n, NAN), work(n);
+    plans[me].unpack2(all.data(), got.data(), group[me].data(), work.data());
+    for (int c = 0; c < n; c++) EXPECT_EQ(got[c], rhs[c]) << ranks << " ranks, rank " << me << ", column " << c;
+    for (int c : plans[me].held()) EXPECT_EQ(group[me][c], groups[c]);
+  }
+  return shared;
+}
+
+}  // namespace
+
+// random layouts: every column carried by the rank whose subdomain it lies in, some also by
+// others (an edge's or a drifted piece's atoms), riders here and there
 TEST(WaterColumns, RanksExchangeWhatTheirColumnsNeed)
 {
   const int n = 40;
-  const double G = 3.0;
   std::mt19937 gen(7);
-  std::uniform_real_distribution<double> value(-1.0, 1.0), chance(0.0, 1.0);
+  std::uniform_real_distribution<double> chance(0.0, 1.0);
   for (int ranks : {1, 2, 3, 5}) {
     std::vector<int> holds(ranks * n, 0);
     for (int c = 0; c < n; c++) {
-      holds[(c * ranks / n) * n + c] |= CARRIED;   // the rank whose subdomain it lies in
+      holds[(c * ranks / n) * n + c] |= CARRIED;
       for (int r = 0; r < ranks; r++) {
-        if (chance(gen) < 0.15) holds[r * n + c] |= CARRIED;   // an edge's or a drifted piece's atoms
+        if (chance(gen) < 0.15) holds[r * n + c] |= CARRIED;
         if (chance(gen) < 0.2) holds[r * n + c] |= RIDING;
       }
     }
-    std::vector<std::vector<double>> F(ranks, std::vector<double>(n, 0.0)), mu = F, group = F, rider = F;
-    for (int r = 0; r < ranks; r++)
-      for (int c = 0; c < n; c++) {
-        if (holds[r * n + c] & CARRIED) F[r][c] = value(gen), mu[r][c] = value(gen), group[r][c] = value(gen);
-        if (holds[r * n + c] & RIDING) rider[r][c] = value(gen);
-      }
-    std::vector<double> mass(n);
-    for (double &m : mass) m = 1.0 + chance(gen);
-    // the dense reference: every part of every rank added in rank order
-    std::vector<double> Fs(n, 0.0), mus(n, 0.0), groups(n, 0.0), riders(n, 0.0), rhs(n);
-    for (int r = 0; r < ranks; r++)
-      for (int c = 0; c < n; c++) {
-        Fs[c] += F[r][c];
-        mus[c] += mu[r][c];
-        groups[c] += group[r][c];
-        riders[c] += rider[r][c];
-      }
-    for (int c = 0; c < n; c++) rhs[c] = (Fs[c] - G * (mus[c] / mass[c])) + riders[c];
-    std::vector<Exchange> plans;
-    for (int me = 0; me < ranks; me++) plans.emplace_back(holds, ranks, n, me);
-    std::vector<double> all, send;
-    for (int me = 0; me < ranks; me++) {   // message 1
-      plans[me].pack1(F[me].data(), mu[me].data(), send);
-      ASSERT_EQ(int(send.size()), plans[0].count1()[me]);
-      all.insert(all.end(), send.begin(), send.end());
-    }
-    ASSERT_EQ(int(all.size()), plans[0].total1());
-    std::vector<std::vector<double>> own(ranks, std::vector<double>(n, 0.0));
-    for (int me = 0; me < ranks; me++) {
-      plans[me].unpack1(all.data(), F[me].data(), mu[me].data());
-      for (int c : plans[me].held()) {
-        EXPECT_EQ(F[me][c], Fs[c]);
-        EXPECT_EQ(mu[me][c], mus[c]);
-        own[me][c] = F[me][c] - G * (mu[me][c] / mass[c]);
-      }
-    }
-    all.clear();
-    for (int me = 0; me < ranks; me++) {   // message 2
-      plans[me].pack2(own[me].data(), rider[me].data(), group[me].data(), send);
-      ASSERT_EQ(int(send.size()), plans[0].count2()[me]);
-      all.insert(all.end(), send.begin(), send.end());
-    }
-    int held = 0;
-    for (int me = 0; me < ranks; me++) {
-      std::vector<double> got(n, NAN), work(n);
-      plans[me].unpack2(all.data(), got.data(), group[me].data(), work.data());
-      for (int c = 0; c < n; c++) EXPECT_EQ(got[c], rhs[c]) << ranks << " ranks, rank " << me << ", column " << c;
-      for (int c : plans[me].held()) EXPECT_EQ(group[me][c], groups[c]);
-      held += plans[me].held().size();
-    }
-    EXPECT_GT(held, ranks > 1 ? n : n - 1);   // some columns were shared
-    EXPECT_THROW(Exchange(std::vector<int>(ranks * n, RIDING), ranks, n, 0), std::invalid_argument);
+    const int shared = check_exchange(holds, ranks, n, gen);
+    EXPECT_TRUE(ranks == 1 ? shared == 0 : shared > 0) << ranks << " ranks";
+    EXPECT_THROW(plan(std::vector<int>(ranks * n, RIDING), ranks, n, 0), std::invalid_argument);
   }
+}
+
+// more ranks than columns, a rank that holds nothing, a column held through riders only by one
+// rank and carried by another; the gathered lists checked for range and order
+TEST(WaterColumns, RanksExchangeAtTheEdges)
+{
+  std::mt19937 gen(11);
+  // 5 ranks, 3 columns: rank 3 has a rider in column 1 only, rank 4 nothing
+  const std::vector<int> holds = {CARRIED, 0, 0,   0, CARRIED, 0,   0, CARRIED, CARRIED | RIDING,
+                                  0, RIDING, 0,   0, 0, 0};
+  EXPECT_EQ(check_exchange(holds, 5, 3, gen), 1);
+  EXPECT_EQ(plan(holds, 5, 3, 4).held(), std::vector<int>());
+  EXPECT_EQ(plan(holds, 5, 3, 4).count2()[4], 0);
+  EXPECT_EQ(plan(holds, 5, 3, 1).count2()[1], 2);   // it owns column 1 (the lowest rank carrying it), shared
+  EXPECT_THROW(Exchange({1}, {3, CARRIED}, 3, 0), std::invalid_argument);   // column out of range
+  EXPECT_THROW(Exchange({2}, {1, CARRIED, 0, CARRIED}, 2, 0), std::invalid_argument);   // out of order
+  EXPECT_THROW(Exchange({2}, {0, CARRIED}, 2, 0), std::invalid_argument);   // too few entries
+  EXPECT_THROW(Exchange({1}, {0, 0}, 1, 0), std::invalid_argument);   // no bits
+  EXPECT_THROW(Exchange({1}, {0, CARRIED}, 1, 1), std::invalid_argument);   // not a rank
 }
