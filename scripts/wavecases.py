@@ -298,12 +298,12 @@ def frames(run):
 GRAVITY, RHO_WATER = 9.81, 1025.0   # as fix ice/water's defaults and input/common/seed_ice.in
 
 
-def ice_omega(k, B, m, H):
+def ice_omega(k, B, m, H, rho_w=RHO_WATER):
     """The frequency of a flexural-gravity wave of wavenumber k (a number or a numpy array)
-    under a plate of rigidity B [N m] and mass per area m [kg/m^2] on water of depth H:
-    omega^2 (rho_w + m k tanh kH) = k tanh kH (B k^4 + rho_w g) (fix ice/water's water)."""
+    under a plate of rigidity B [N m] and mass per area m [kg/m^2] on water of depth H and
+    density rho_w: omega^2 (rho_w + m k tanh kH) = k tanh kH (B k^4 + rho_w g) (fix ice/water's water)."""
     t = np.tanh(k * H)
-    return np.sqrt(k * t * (B * k ** 4 + RHO_WATER * GRAVITY) / (RHO_WATER + m * k * t))
+    return np.sqrt(k * t * (B * k ** 4 + rho_w * GRAVITY) / (rho_w + m * k * t))
 
 
 def seed_dt(D, stiffness=1.0):
