@@ -365,6 +365,9 @@ void FixIceWater::post_force(int)
   locate_atoms();
   if (!exchange) plan_exchange();
   double **x = atom->x, **f = atom->f;
+  // the per-atom rows as the one block they are (atom i's y at 3 i + 1): one load fewer per use
+  const double *xy = atom->nmax ? x[0] + 1 : nullptr;
+  double *fy = atom->nmax ? f[0] + 1 : nullptr;
   const int n = columns->size();
   const double G = columns->stiffness();
   double *F = sums.data(), *mu = F + n;
@@ -373,8 +376,9 @@ void FixIceWater::post_force(int)
   for (int c : exchange->held()) {
     double force = 0.0, moment = 0.0, lo = INFINITY, hi = -INFINITY;
     for (int j = carried.first[c]; j < carried.first[c + 1]; j++) {
-      force += f[carried.list[j]][1];
-      const double u = carried.u[j] = x[carried.list[j]][1] - carried.yref[j];
+      const int i3 = 3 * carried.list[j];
+      force += fy[i3];
+      const double u = carried.u[j] = xy[i3] - carried.yref[j];
       moment += carried.mass[j] * u;
       lo = u < lo ? u : lo;
       hi = u > hi ? u : hi;
@@ -384,7 +388,7 @@ void FixIceWater::post_force(int)
     ulo[c] = lo;
     uhi[c] = hi;
   }
-  for (size_t j = 0; j < riding.list.size(); j++) riding.u[j] = x[riding.list[j]][1] - riding.yref[j];
+  for (size_t j = 0; j < riding.list.size(); j++) riding.u[j] = xy[3 * riding.list[j]] - riding.yref[j];
   exchange->pack1(F, mu, send);
   recv.resize(exchange->total1());
   MPI_Allgatherv(send.data(), int(send.size()), MPI_DOUBLE, recv.data(), exchange->count1().data(),
@@ -422,7 +426,7 @@ void FixIceWater::post_force(int)
   // P_c + R_r, as a_c solves for F_c + R_r) and of the group's springs' reaction
   for (int c : exchange->held()) {
     const double share = accel[c] - (F[c] - group_reaction[c]) / mass[c];
-    for (int j = carried.first[c]; j < carried.first[c + 1]; j++) f[carried.list[j]][1] += carried.mass[j] * share;
+    for (int j = carried.first[c]; j < carried.first[c + 1]; j++) fy[3 * carried.list[j]] += carried.mass[j] * share;
   }
 }
 

@@ -23,7 +23,9 @@
 #define LMP_ICE_WATER_COLUMNS_H
 
 #include <fftw3.h>
+#include <array>
 #include <cmath>
+#include <cstring>
 #include <stdexcept>
 #include <vector>
 
@@ -106,6 +108,8 @@ class Columns {
   // new direction back (the textbook form, in real space, transforms four times). A spectrum is
   // 2 (n/2 + 1) values, FFTW's (re, im) per mode; the FFT's buffers hold what is being
   // transformed: real_ = M p, spectrum_ = its transform, then the new direction's spectrum.
+  // An iteration passes over the spectra twice and over the columns once, each pass forming the
+  // dot products it can (sums(): two values at a time, the same bits as one at a time).
   int solve(const std::vector<double> &rhs, std::vector<double> &a, double tol, int max_iter)
   {
     const int ns = 2 * modes_;
@@ -114,31 +118,24 @@ class Columns {
     const double bound = tol * norm(rhs);
     apply(a, q_);
     for (int c = 0; c < n_; c++) real_[c] = rhs[c] - q_[c];
-    if (std::sqrt(sum(n_, [&](int c) { return real_[c] * real_[c]; })) <= bound) return 0;
+    if (std::sqrt(sums(n_, Product{real_, real_, nullptr})[0]) <= bound) return 0;
     fftw_execute(forward_);
     for (int j = 0; j < ns; j++) p[j] = P[j] * (r[j] = s[j]);   // p = z = P r
-    double rz = sum(ns, [&](int j) { return w[j] * r[j] * p[j]; });   // r.z
-    double pk = sum(ns, [&](int j) { return K[j] * w[j] * p[j] * p[j]; });   // p.K p
-    to_real(nullptr, 0.0);
+    double rz = sums(ns, Product{w, r, p})[0];                          // r.z
+    double pk = sums(ns, Direction{P, r, p, s, K, w, 0.0, false})[0];   // p.K p; p to the transform's input
+    double pmp = sums(n_, Back{to_real(), nullptr, 0.0})[0];            // p.M p
     for (int it = 1; it <= max_iter; it++) {
-      const double alpha = rz / (pk + sum(n_, [&](int c) { return p_[c] * real_[c]; }));   // / p.(M + K) p
+      const double alpha = rz / (pk + pmp);   // / p.(M + K) p
       fftw_execute(forward_);   // spectrum_ = the transform of M p
-      const double rr = sum(ns, [&](int j) {
-        r[j] -= alpha * (s[j] + K[j] * p[j]);
-        return w[j] * r[j] * r[j];
-      });
-      if (std::sqrt(rr) <= bound) {
+      const std::array<double, 2> rr = sums(ns, Residual{r, s, K, p, w, P, alpha});   // r.r, and r.z of the new r
+      if (std::sqrt(rr[0]) <= bound) {
         for (int c = 0; c < n_; c++) a[c] += alpha * p_[c];
         return it;
       }
-      const double next = sum(ns, [&](int j) { return P[j] * w[j] * r[j] * r[j]; });   // r.z
-      const double beta = next / rz;
-      rz = next;
-      pk = sum(ns, [&](int j) {
-        p[j] = P[j] * r[j] + beta * p[j];
-        return K[j] * w[j] * p[j] * p[j];
-      });
-      to_real(a.data(), alpha);
+      const double beta = rr[1] / rz;
+      rz = rr[1];
+      pk = sums(ns, Direction{P, r, p, s, K, w, beta, true})[0];
+      pmp = sums(n_, Back{to_real(), a.data(), alpha})[0];
     }
     return -1;
   }
@@ -188,35 +185,121 @@ class Columns {
     fftw_execute(backward_);
     for (int c = 0; c < n_; c++) out[c] = real_[c];
   }
-  // p_ = the transform of p_hat_ back (FFTW's c2r overwrites its input: a copy goes in), after
-  // a += alpha p_ (the old p; no a: no update); real_ = M p, the next forward transform's input
-  void to_real(double *a, double alpha)
+  // the new direction back in real space: its spectrum (in spectrum_, which FFTW's c2r
+  // overwrites; the solve keeps its copy in p_hat_) transformed; Back then passes over the columns
+  struct Columnwise {
+    double *p, *real;
+    const double *mass;
+    double inverse;   // FFTW's transforms are unnormalised
+  };
+  Columnwise to_real()
   {
-    double *s = &spectrum_[0][0];
-    for (int j = 0; j < 2 * modes_; j++) s[j] = p_hat_[j];
     fftw_execute(backward_);
-    const double inverse = 1.0 / n_;   // FFTW's transforms are unnormalised
-    for (int c = 0; c < n_; c++) {
-      if (a) a[c] += alpha * p_[c];
-      p_[c] = real_[c] * inverse;
-      real_[c] = mass_[c] * p_[c];
-    }
+    return Columnwise{p_.data(), real_, mass_.data(), 1.0 / n_};
   }
-  // sum of term(0) .. term(count - 1) in four running sums: the additions' latency overlaps
+
+  // The solve's dot products: sums(count, term) adds the terms term(at) returns (an array of
+  // one or two) for j = 0 .. count - 1 as four running sums would: term j of 4 i .. 4 i + 3 to
+  // sum j - 4 i, the last count % 4 terms to the first, the total (s0 + s1) + (s2 + s3). at(v)
+  // is v[j] (At1) or the pair v[j], v[j + 1] (At2): the terms are formed and added two at a time
+  // (s0 and s1, s2 and s3 as the halves of a vector of two doubles), each half with the scalar
+  // sum's own products and additions, so the bits are the same. A term may store through at.put.
+  typedef double Two __attribute__((vector_size(16)));
+  struct At1 {
+    int j;
+    double operator()(const double *v) const { return v[j]; }
+    void put(double *v, double x) const { v[j] = x; }
+  };
+  struct At2 {
+    int j;
+    Two operator()(const double *v) const
+    {
+      Two x;
+      std::memcpy(&x, v + j, sizeof x);
+      return x;
+    }
+    void put(double *v, Two x) const { std::memcpy(v + j, &x, sizeof x); }
+  };
   template <class Term>
-  static double sum(int count, Term term)
+  static auto sums(int count, Term term) -> decltype(term(At1{0}))
   {
-    double s0 = 0.0, s1 = 0.0, s2 = 0.0, s3 = 0.0;
+    typedef decltype(term(At1{0})) Scalars;
+    typedef decltype(term(At2{0})) Pairs;
+    Pairs low, high;   // (s0, s1) and (s2, s3) of each sum
+    const int N = low.size();
+    for (int k = 0; k < N; k++) low[k] = high[k] = Two{0.0, 0.0};
     int j = 0;
     for (; j + 4 <= count; j += 4) {
-      s0 += term(j);
-      s1 += term(j + 1);
-      s2 += term(j + 2);
-      s3 += term(j + 3);
+      const Pairs t = term(At2{j}), u = term(At2{j + 2});
+      for (int k = 0; k < N; k++) {
+        low[k] += t[k];
+        high[k] += u[k];
+      }
     }
-    for (; j < count; j++) s0 += term(j);
-    return (s0 + s1) + (s2 + s3);
+    Scalars first, total;
+    for (int k = 0; k < N; k++) first[k] = low[k][0];
+    for (; j < count; j++) {
+      const Scalars t = term(At1{j});
+      for (int k = 0; k < N; k++) first[k] += t[k];
+    }
+    for (int k = 0; k < N; k++) total[k] = (first[k] + low[k][1]) + (high[k][0] + high[k][1]);
+    return total;
   }
+  // the term u v (z: u v z)
+  struct Product {
+    const double *u, *v, *z;
+    template <class At>
+    auto operator()(At at) const -> std::array<decltype(at(u)), 1>
+    {
+      return {{z ? at(u) * at(v) * at(z) : at(u) * at(v)}};
+    }
+  };
+  // the direction p = P r + beta p (update; else p as it is), also to the backward transform's
+  // input s; the term p.K p (K w p p)
+  struct Direction {
+    const double *P, *r;
+    double *p, *s;
+    const double *K, *w;
+    double beta;
+    bool update;
+    template <class At>
+    auto operator()(At at) const -> std::array<decltype(at(p)), 1>
+    {
+      const decltype(at(p)) pj = update ? at(P) * at(r) + beta * at(p) : at(p);
+      at.put(p, pj);
+      at.put(s, pj);
+      return {{at(K) * at(w) * pj * pj}};
+    }
+  };
+  // the residual r -= alpha (s + K p), s the transform of M p; the terms r.r (w r r) and r.z (P w r r)
+  struct Residual {
+    double *r;
+    const double *s, *K, *p, *w, *P;
+    double alpha;
+    template <class At>
+    auto operator()(At at) const -> std::array<decltype(at(r)), 2>
+    {
+      const decltype(at(r)) rj = at(r) - alpha * (at(s) + at(K) * at(p));
+      at.put(r, rj);
+      return {{at(w) * rj * rj, at(P) * at(w) * rj * rj}};
+    }
+  };
+  // per column: a += alpha p (the old p; no a: no update), p = the transform back / n, and the
+  // next forward transform's input M p; the term p.M p
+  struct Back {
+    Columnwise c;
+    double *a;
+    double alpha;
+    template <class At>
+    auto operator()(At at) const -> std::array<decltype(at(c.p)), 1>
+    {
+      if (a) at.put(a, at(a) + alpha * at(c.p));
+      const decltype(at(c.p)) pc = at(c.real) * c.inverse;
+      at.put(c.p, pc);
+      at.put(c.real, at(c.mass) * pc);
+      return {{pc * (at(c.mass) * pc)}};
+    }
+  };
   void apply(const std::vector<double> &v, std::vector<double> &out)   // (diag(M) + K) v
   {
     filter(v.data(), out.data(), symbol_);
