@@ -23,6 +23,7 @@
 #define LMP_ICE_WATER_COLUMNS_H
 
 #include <fftw3.h>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -116,6 +117,10 @@ class Columns {
     double *r = r_hat_.data(), *p = p_hat_.data(), *s = &spectrum_[0][0];
     const double *K = symbol2_.data(), *P = precond2_.data(), *w = weight2_.data();
     const double bound = tol * norm(rhs);
+    if (bound == 0.0) {   // rhs = 0: the answer is a = 0 (from any other start the bound 0 would never be met)
+      std::fill(a.begin(), a.end(), 0.0);
+      return 0;
+    }
     apply(a, q_);
     for (int c = 0; c < n_; c++) real_[c] = rhs[c] - q_[c];
     if (std::sqrt(sums(n_, Product{real_, real_, nullptr})[0]) <= bound) return 0;

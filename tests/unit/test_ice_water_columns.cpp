@@ -84,6 +84,10 @@ TEST(WaterColumns, SolveMatchesDenseCholesky)
     cols.set_masses(std::vector<double>(N, 30.0));
     std::vector<double> b(N, 0.0);
     EXPECT_LE(cols.solve(rhs, b, 1e-13, 200), 1) << N;
+    // no force: a = 0 from any start (not 0/0 in the first step of the iteration)
+    std::vector<double> z = random_vector(N, -1.0, 1.0, 9);
+    EXPECT_EQ(cols.solve(std::vector<double>(N, 0.0), z, 1e-13, 200), 0) << N;
+    for (int c = 0; c < N; c++) EXPECT_EQ(z[c], 0.0) << N;
   }
 }
 
