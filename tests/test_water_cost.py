@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """scripts/water-cost (the floating floe's cost against the imposed deck's) reads what the
-engine wrote: one pair on the coarse Case 2-7 floe, serial, to tau = 0.25 (about 40 s). Each
+engine wrote: one pair on the coarse Case 2-7 floe, serial, to tau = 0.25 (about 20 s). Each
 run's travelling-wave breakdown (Pair + Bond + Neigh + Comm + Output + Other) adds up to its Loop
 time, as the engine's own percentages say; the neighbor builds and Loop times are the log's; the
 pair's ratio is the free run's travelling wave over the imposed one's, plain and per second of
