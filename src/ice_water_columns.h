@@ -128,7 +128,7 @@ class Columns {
     for (int j = 0; j < ns; j++) p[j] = P[j] * (r[j] = s[j]);   // p = z = P r
     double rz = sums(ns, Product{w, r, p})[0];                          // r.z
     double pk = sums(ns, Direction{P, r, p, s, K, w, 0.0, false})[0];   // p.K p; p to the transform's input
-    double pmp = sums(n_, Back{to_real(), nullptr, 0.0})[0];            // p.M p
+    double pmp = to_real(nullptr, 0.0);                                 // p.M p
     for (int it = 1; it <= max_iter; it++) {
       const double alpha = rz / (pk + pmp);   // / p.(M + K) p
       fftw_execute(forward_);   // spectrum_ = the transform of M p
@@ -140,7 +140,7 @@ class Columns {
       const double beta = rr[1] / rz;
       rz = rr[1];
       pk = sums(ns, Direction{P, r, p, s, K, w, beta, true})[0];
-      pmp = sums(n_, Back{to_real(), a.data(), alpha})[0];
+      pmp = to_real(a.data(), alpha);
     }
     return -1;
   }
@@ -191,16 +191,12 @@ class Columns {
     for (int c = 0; c < n_; c++) out[c] = real_[c];
   }
   // the new direction back in real space: its spectrum (in spectrum_, which FFTW's c2r
-  // overwrites; the solve keeps its copy in p_hat_) transformed; Back then passes over the columns
-  struct Columnwise {
-    double *p, *real;
-    const double *mass;
-    double inverse;   // FFTW's transforms are unnormalised
-  };
-  Columnwise to_real()
+  // overwrites; the solve keeps its copy in p_hat_) transformed, then the pass over the columns
+  // (Back); returns p.M p
+  double to_real(double *a, double alpha)
   {
     fftw_execute(backward_);
-    return Columnwise{p_.data(), real_, mass_.data(), 1.0 / n_};
+    return sums(n_, Back{p_.data(), real_, mass_.data(), 1.0 / n_, a, alpha})[0];
   }
 
   // The solve's dot products: sums(count, term) adds the terms term(at) returns (an array of
@@ -292,17 +288,19 @@ class Columns {
   // per column: a += alpha p (the old p; no a: no update), p = the transform back / n, and the
   // next forward transform's input M p; the term p.M p
   struct Back {
-    Columnwise c;
+    double *p, *real;
+    const double *mass;
+    double inverse;   // FFTW's transforms are unnormalised
     double *a;
     double alpha;
     template <class At>
-    auto operator()(At at) const -> std::array<decltype(at(c.p)), 1>
+    auto operator()(At at) const -> std::array<decltype(at(p)), 1>
     {
-      if (a) at.put(a, at(a) + alpha * at(c.p));
-      const decltype(at(c.p)) pc = at(c.real) * c.inverse;
-      at.put(c.p, pc);
-      at.put(c.real, at(c.mass) * pc);
-      return {{pc * (at(c.mass) * pc)}};
+      if (a) at.put(a, at(a) + alpha * at(p));
+      const decltype(at(p)) pc = at(real) * inverse;
+      at.put(p, pc);
+      at.put(real, at(mass) * pc);
+      return {{pc * (at(mass) * pc)}};
     }
   };
   void apply(const std::vector<double> &v, std::vector<double> &out)   // (diag(M) + K) v
