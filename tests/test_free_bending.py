@@ -13,7 +13,14 @@ parameters, no friction):
     principle of minimum potential energy): E_imposed >= the mean of the two static rigidities,
     and the static rigidities lie within a factor 3 below it (a floe that is not a plate at all,
     or a load that misses the piece, would fall out of it);
-  - a smaller load (1 Pa instead of 10) gives the same compliance within 1e-3 (linear)."""
+  - a smaller load (1 Pa instead of 10) gives the same compliance within 1e-3 (linear);
+  - the floe's linear stiffness (scripts/floe_linear.py: the bond law assembled from the data
+    file, a direct sparse solve) gives the engine's compliance within 1e-3 (2e-4 measured), its
+    bonds close around the period, and its lowest vacuum mode rings as the softer static shape
+    within 5 % (3 % measured: the mode is not exactly a sinusoid);
+  - the same floe cut across (the spheres right of L/2 moved 5 cm on, the box 5 cm longer: no
+    bond crosses x = L/2): its bonds no longer wrap, and its lowest mode is a rigid tilt
+    (omega below 1e-3 of the next mode's), a sawtooth in x (6/pi^2 of it on cos and sin k x)."""
 import importlib.machinery
 import math
 import os
@@ -56,3 +63,36 @@ lmp.check(E_imposed >= 0.5 * (E[0] + E[1]) and E[0] > E_imposed / 3,
 small = fwc.static_bending(floe, os.path.join(OUT, "static_1Pa"), D, dt, None, K, omega, p=1.0)
 rel = np.abs(np.array(small["compliance"]) - np.array(st["compliance"])).max() / np.abs(st["compliance"]).max()
 lmp.check(rel < 1e-3, "1 Pa against 10 Pa: the same compliance within %.1e (linear)" % rel)
+
+# the same loads on the floe's linear stiffness (scripts/floe_linear.py: the bond law assembled from
+# the data file, a direct solve), an independent way to the same compliance
+fl = fwc.fl
+lin = fwc.linear_floe(floe, K, D, None, D)
+rel = np.abs(np.array(lin["compliance"]) - np.array(st["compliance"])).max() / np.abs(st["compliance"]).max()
+lmp.check(lin["piece"] == st["piece"] and lin["wraps"] and rel < 1e-3,
+          "the linear floe (%d spheres in its piece, its bonds closing around x) answers the loads as the engine's "
+          "damped run within %.1e" % (lin["piece"], rel))
+mode = lin["modes"][0]
+lmp.check(abs(mode["E"] / min(E) - 1) < 0.05 and mode["share"] > 0.95,
+          "its lowest vacuum mode: %.2f rad/s, %.3f GPa (the softer static shape %.3f GPa), %.3f of it on cos and "
+          "sin k x" % (mode["omega"], mode["E"] / 1e9, min(E) / 1e9, mode["share"]))
+
+# the floe cut across: its spheres right of L/2 moved 5 cm on in a box 5 cm longer, so that no bond
+# crosses x = L/2 (create_ice_bonds' 1 % of a radius) while the periodic boundary stays as it was
+lines = open(floe).read().splitlines()
+start = lines.index("Atoms") + 2
+for n, l in enumerate(lines):
+    w = l.split()
+    if l.endswith("xlo xhi"):
+        lines[n] = "%s %r xlo xhi" % (w[0], float(w[1]) + 0.05)
+    elif n >= start and len(w) >= 7 and float(w[2]) > length / 2:
+        w[2] = repr(float(w[2]) + 0.05)
+        lines[n] = " ".join(w)
+cut = os.path.join(OUT, "floe_cut.data")
+open(cut, "w").write("\n".join(lines) + "\n")
+f = fl.Floe(cut, *fl.bond_constants(None, D), width=D)
+tilt, bend = f.vacuum_modes(2)
+lmp.check(not f.wraps() and tilt["omega"] < 1e-3 * bend["omega"]
+          and abs(tilt["share"] - 6 / math.pi ** 2) < 0.05,
+          "cut across, the floe does not wrap and its lowest mode is a rigid tilt: %.1e rad/s (the next %.1f), %.3f of "
+          "it on cos and sin k x (a sawtooth: 6/pi^2 = 0.608)" % (tilt["omega"], bend["omega"], tilt["share"]))

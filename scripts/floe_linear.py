@@ -1,0 +1,203 @@
+"""The layer's floe as a linear elastic structure: the stiffness matrix of its bonds, assembled
+here from the data file and the bond law, for the rigidities and vacuum modes of a floe that the
+engine's damped and free runs take long to settle (scripts/free-wave-check; issue #16's check 2).
+
+Each sphere of the layer moves in x-y and spins about z (u_x, u_y, theta). A bond of
+docs/styles/bond_ice.md between spheres i and j (rest length d along n, t = e_z x n, R the smaller
+radius, A = pi R^2, I = pi R^4 / 4) stores, for small displacements from its unloaded start,
+  F^n = -k^n A du_n,   du_n = n . (u_j - u_i)                          (Eq. 4)
+  F^s = -k^s A du_s,   du_s = t . (u_j - u_i) - c_i theta_i - c_j theta_j   (Eqs. 5-6)
+  M^s = -k_b I (theta_j - theta_i)                                       (Eq. 7)
+with c_i = d r_i / (r_i + r_j) the contact point's distance from i (k_b = k^s for `moments seed`,
+k^n for `potyondy`), so its energy is (k^n A du_n^2 + k^s A du_s^2 + k_b I dtheta^2) / 2 and the
+floe's stiffness K is the sum of these quadratic forms. The bonds are the pairs create_ice_bonds
+makes (a gap of at most 1 % of the smaller radius, periodic in x). The contacts (Eqs. 1-3) are
+left out: the package's packings are scaled to touching, so no pair overlaps at rest (Floe
+stops if one does), and what this models is the bonded floe of the linear theory, as the
+engine's static test sees it (tests/test_free_bending.py compares the two).
+
+  static_compliance()  the answer to the static loads p cos(k x - phase) of
+                       input/wave/free_bending.in (on the bonded piece, shared by mass, no net
+                       force; the piece's sum of u held at 0 as that deck's uniform damping does):
+                       the 2 x 2 compliance on cos k x and sin k x, from a sparse direct solve;
+  vacuum_modes()       the lowest flexural modes in vacuum, K phi = omega^2 M phi (M: the
+                       spheres' masses and moments of inertia 2/5 m r^2): each mode's omega, its
+                       angle from cos k x and the share of its vertical motion on cos and sin k x.
+
+A module, not a command: `import floe_linear` from a script in scripts/."""
+import math
+import os
+import re
+
+import numpy as np
+
+PI = math.pi
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def bond_constants(material, D):
+    """k^n, k^s, k_b [Pa/m] of the decks' bonds (Eq. 12, `moments seed`: k_b = k^s) for a material
+    file of scripts/calibrate (None: the seed's, input/common/seed_ice.in) and the mean diameter D:
+    k^n = stiffness E / D, k^s = shear_ratio k^n (the seed's 1 / 2(1 + nu_dem))."""
+    def value(text, name):
+        m = re.search(r"^variable\s+%s\s+(?:index|equal)\s+([-+0-9.eE]+)\s" % name, text, re.M)
+        return float(m.group(1)) if m else None
+    seed = open(os.path.join(ROOT, "input", "common", "seed_ice.in")).read()
+    text = open(material).read() if material else ""
+    stiffness = value(text, "stiffness") or 1.0
+    shear = value(text, "shear_ratio") or 1 / (2 * (1 + value(seed, "nu_dem")))
+    kn = stiffness * value(seed, "E") / D
+    return kn, shear * kn, shear * kn
+
+
+def layer(path):
+    """A data file's box length in x and its spheres: x, y, radius, mass (arrays), in file order."""
+    lines = open(path).read().splitlines()
+    lo, hi = next([float(v) for v in l.split()[:2]] for l in lines if l.endswith("xlo xhi"))
+    start = lines.index("Atoms") + 2
+    rows = []
+    for l in lines[start:]:
+        if not l.strip():
+            break
+        rows.append([float(v) for v in l.split()[2:7]])
+    a = np.array(rows)
+    r = a[:, 3] / 2
+    return hi - lo, a[:, 0], a[:, 1], r, a[:, 4] * 4 / 3 * PI * r ** 3
+
+
+def pairs(x, y, r, length, tol=0.01):
+    """The pairs (i < j) whose gap is at most tol times the smaller radius, the nearest image in x;
+    returns i, j and the vector from i to j (dx, dy)."""
+    from scipy.spatial import cKDTree
+    height = y.max() - y.min() + 4 * r.max() + 1.0
+    tree = cKDTree(np.c_[np.mod(x, length), y - y.min()], boxsize=[length, 2 * height])
+    p = tree.query_pairs(2 * r.max() * (1 + tol), output_type="ndarray")
+    i, j = p.min(axis=1), p.max(axis=1)
+    dx = x[j] - x[i]
+    dx -= length * np.round(dx / length)
+    dy = y[j] - y[i]
+    gap = np.hypot(dx, dy) - r[i] - r[j]
+    keep = gap <= tol * np.minimum(r[i], r[j])
+    order = np.lexsort((j[keep], i[keep]))
+    return i[keep][order], j[keep][order], dx[keep][order], dy[keep][order]
+
+
+def pieces(n, i, j):
+    """Each sphere's connected piece (label) through the pairs i, j."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import connected_components
+    return connected_components(coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n)), directed=False)[1]
+
+
+def wraps(n, i, j, dx, length):
+    """Whether the bonds i-j (x vectors dx, nearest image) close a ring around the periodic x:
+    the spheres placed along a spanning tree of the bonds, from sphere i[0]'s piece, and some bond
+    then spans a period more or less than its dx (a piece that does not wrap is a floe cut across,
+    free at both ends, whatever its bonds per section)."""
+    from scipy.sparse import coo_matrix
+    from scipy.sparse.csgraph import breadth_first_order
+    g = coo_matrix((np.r_[dx, -dx] + 0.0, (np.r_[i, j], np.r_[j, i])), shape=(n, n)).tocsr()
+    order, parent = breadth_first_order(g, i[0], directed=True, return_predecessors=True)
+    X = np.full(n, np.nan)
+    X[order[0]] = 0.0
+    for a in order[1:]:
+        X[a] = X[parent[a]] + g[parent[a], a]
+    seen = ~np.isnan(X[i])
+    return bool((np.abs(X[j[seen]] - X[i[seen]] - dx[seen]) > 0.5 * length).any())
+
+
+def stiffness(n, i, j, dx, dy, r, kn, ks, kb):
+    """The sparse 3n x 3n stiffness (u_x, u_y, theta per sphere) of bonds i-j (the bond law above,
+    k^n, k^s, k_b per area)."""
+    from scipy.sparse import coo_matrix
+    d = np.hypot(dx, dy)
+    nx, ny = dx / d, dy / d
+    ci, cj = d * r[i] / (r[i] + r[j]), d * r[j] / (r[i] + r[j])
+    R = np.minimum(r[i], r[j])
+    z = np.zeros_like(d)
+    # rows: du_n, du_s, dtheta as functions of (u_xi, u_yi, theta_i, u_xj, u_yj, theta_j)
+    B = np.stack([np.stack([-nx, -ny, z, nx, ny, z], axis=1),
+                  np.stack([ny, -nx, -ci, -ny, nx, -cj], axis=1),
+                  np.stack([z, z, -1 + z, z, z, 1 + z], axis=1)], axis=1)
+    w = np.stack([kn * PI * R ** 2, ks * PI * R ** 2, kb * PI * R ** 4 / 4], axis=1)
+    Ke = np.einsum("bra,br,brc->bac", B, w, B)
+    dof = np.concatenate([3 * i[:, None] + np.arange(3), 3 * j[:, None] + np.arange(3)], axis=1)
+    rows = np.repeat(dof, 6, axis=1)
+    cols = np.tile(dof, (1, 6))
+    return coo_matrix((Ke.ravel(), (rows.ravel(), cols.ravel())), shape=(3 * n, 3 * n)).tocsc()
+
+
+class Floe:
+    """The bonded piece of a layer's data file (the piece of most spheres, as free_bending.in loads)
+    with the material's k^n, k^s, k_b [Pa/m] and the width the layer stands for [m]."""
+
+    def __init__(self, path, kn, ks, kb, width, tol=0.01):
+        self.length, x, y, r, m = layer(path)
+        i, j, dx, dy = pairs(x, y, r, self.length, tol)
+        self.atoms, self.bonds = len(x), len(i)
+        overlapping = int((np.hypot(dx, dy) < r[i] + r[j]).sum())
+        if overlapping:
+            raise ValueError("%s: %d bonded pairs overlap at rest: their contacts would act, which the linear floe "
+                             "leaves out" % (path, overlapping))
+        label = pieces(len(x), i, j)
+        keep = label == np.bincount(label).argmax()
+        index = np.cumsum(keep) - 1
+        inside = keep[i] & keep[j]
+        self.x, self.y, self.r, self.m = x[keep], y[keep], r[keep], m[keep]
+        self.n = len(self.x)
+        self.i, self.j, self.dx = index[i[inside]], index[j[inside]], dx[inside]
+        self.K = stiffness(self.n, self.i, self.j, self.dx, dy[inside], self.r, kn, ks, kb)
+        self.width = width
+
+    def wraps(self):
+        """Whether the piece's bonds close around the periodic x (False: a floe cut across)."""
+        return wraps(self.n, self.i, self.j, self.dx, self.length)
+
+    def mass_per_area(self):
+        return self.m.sum() / (self.length * self.width)
+
+    def static_compliance(self, p=10.0):
+        """The responses W_cos, W_sin (free_bending.in's mass-weighted amplitudes) to the loads
+        p cos(k x - phase), phase 0 and pi/2, k = 2 pi / L of the floe's box, as the 2 x 2
+        compliance on cos k x, sin k x per Pa (the layout of free-wave-check's static_bending)."""
+        from scipy.sparse import bmat, csc_matrix
+        from scipy.sparse.linalg import splu
+        n, M, k = self.n, self.m.sum(), 2 * PI / self.length
+        T = np.zeros((3 * n, 2))   # the piece's sums of u_x and u_y held at 0
+        T[0::3, 0] = T[1::3, 1] = 1.0
+        lu = splu(bmat([[self.K, csc_matrix(T)], [csc_matrix(T.T), None]], format="csc"))
+        w = {}
+        for phase in (0.0, PI / 2):
+            c = np.cos(k * self.x - phase)
+            f = np.zeros(3 * n + 2)
+            f[1:3 * n:3] = self.m * p * (c - (self.m * c).sum() / M) / self.mass_per_area()
+            uy = lu.solve(f)[1:3 * n:3]
+            w[phase] = (2 * (self.m * uy * c).sum() / M, 2 * (self.m * uy * np.sin(k * self.x - phase)).sum() / M)
+        (c0, s0), (c1, s1) = w[0.0], w[PI / 2]
+        return np.array([[c0, -s1], [s0, c1]]) / p
+
+    def vacuum_modes(self, count=2):
+        """The `count` lowest modes of the piece in vacuum (its two translations excluded): per mode
+        omega [rad/s], its angle from cos k x (mod pi, k = 2 pi / L) and the share of its vertical
+        motion sum m u_y^2 on cos k x and sin k x. Shift-invert at 0 with
+        the inverse taken on the motions M-orthogonal to the translations (a saddle-point solve),
+        so the translations, K's null space, are not among the modes."""
+        from scipy.sparse import bmat, csc_matrix, diags
+        from scipy.sparse.linalg import LinearOperator, eigsh, splu
+        n, M, k = self.n, self.m.sum(), 2 * PI / self.length
+        Mv = np.repeat(self.m, 3)
+        Mv[2::3] = 0.4 * self.m * self.r ** 2
+        C = np.zeros((3 * n, 2))
+        C[0::3, 0] = C[1::3, 1] = self.m
+        lu = splu(bmat([[self.K, csc_matrix(C)], [csc_matrix(C.T), None]], format="csc"))
+        inverse = LinearOperator((3 * n, 3 * n), matvec=lambda b: lu.solve(np.r_[np.ravel(b), 0.0, 0.0])[:3 * n])
+        lam, vec = eigsh(self.K, k=count, M=diags(Mv), sigma=0.0, which="LM", OPinv=inverse)
+        out = []
+        for l, v in sorted(zip(lam, vec.T), key=lambda e: e[0]):
+            uy = v[1::3]
+            ac = 2 * (self.m * uy * np.cos(k * self.x)).sum() / M
+            as_ = 2 * (self.m * uy * np.sin(k * self.x)).sum() / M
+            omega = math.sqrt(max(l, 0.0))
+            out.append({"omega": omega, "angle": math.remainder(math.atan2(as_, ac), PI),
+                        "share": float(0.5 * M * (ac ** 2 + as_ ** 2) / (self.m * uy ** 2).sum())})
+        return out
