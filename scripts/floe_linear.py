@@ -22,7 +22,12 @@ engine's static test sees it (tests/test_free_bending.py compares the two).
                        the 2 x 2 compliance on cos k x and sin k x, from a sparse direct solve;
   vacuum_modes()       the lowest flexural modes in vacuum, K phi = omega^2 M phi (M: the
                        spheres' masses and moments of inertia 2/5 m r^2): each mode's omega, its
-                       angle from cos k x and the share of its vertical motion on cos and sin k x.
+                       angle from cos k x and the share of its vertical motion on cos and sin k x;
+  water_modes()        the modes of the floe on fix ice/water's water (its columns, buoyancy and
+                       added mass, docs/styles/fix_ice_water.md) nearest a frequency:
+                       (K + G P^T P) phi = omega^2 (M + rho_w S P^T C P) phi, P the columns'
+                       mass-weighted means of u_y, C the circulant of symbol 1/(k tanh kH) (0 for
+                       the mean), G = rho_w g S, S the column's bottom area.
 
 A module, not a command: `import floe_linear` from a script in scripts/."""
 import math
@@ -51,7 +56,8 @@ def bond_constants(material, D):
 
 
 def layer(path):
-    """A data file's box length in x and its spheres: x, y, radius, mass (arrays), in file order."""
+    """A data file's box: its lower x and its length in x; and its spheres: x, y, radius, mass
+    (arrays, in file order)."""
     lines = open(path).read().splitlines()
     lo, hi = next([float(v) for v in l.split()[:2]] for l in lines if l.endswith("xlo xhi"))
     start = lines.index("Atoms") + 2
@@ -62,7 +68,24 @@ def layer(path):
         rows.append([float(v) for v in l.split()[2:7]])
     a = np.array(rows)
     r = a[:, 3] / 2
-    return hi - lo, a[:, 0], a[:, 1], r, a[:, 4] * 4 / 3 * PI * r ** 3
+    return lo, hi - lo, a[:, 0], a[:, 1], r, a[:, 4] * 4 / 3 * PI * r ** 3
+
+
+def smooth_size(n):
+    """The 2^a 3^b 5^c number nearest n (>= 2), the lower of two at equal distance: fix ice/water's
+    auto columns."""
+    def smooth(m):
+        for p in (2, 3, 5):
+            while m % p == 0:
+                m //= p
+        return m == 1
+    d = 0
+    while True:
+        if n - d >= 2 and smooth(n - d):
+            return n - d
+        if smooth(n + d):
+            return n + d
+        d += 1
 
 
 def pairs(x, y, r, length, tol=0.01):
@@ -106,6 +129,16 @@ def wraps(n, i, j, dx, length):
     return bool((np.abs(X[j[seen]] - X[i[seen]] - dx[seen]) > 0.5 * length).any())
 
 
+def closes(path, tol=0.01):
+    """Whether the bonds of a layer's data file (create_ice_bonds' pairs) close its largest piece
+    around the periodic x: False for a floe that a line of gaps cuts across."""
+    _, length, x, y, r, _ = layer(path)
+    i, j, dx, _ = pairs(x, y, r, length, tol)
+    label = pieces(len(x), i, j)
+    inside = label[i] == np.bincount(label).argmax()
+    return wraps(len(x), i[inside], j[inside], dx[inside], length)
+
+
 def stiffness(n, i, j, dx, dy, r, kn, ks, kb):
     """The sparse 3n x 3n stiffness (u_x, u_y, theta per sphere) of bonds i-j (the bond law above,
     k^n, k^s, k_b per area)."""
@@ -128,11 +161,12 @@ def stiffness(n, i, j, dx, dy, r, kn, ks, kb):
 
 
 class Floe:
-    """The bonded piece of a layer's data file (the piece of most spheres, as free_bending.in loads)
-    with the material's k^n, k^s, k_b [Pa/m] and the width the layer stands for [m]."""
+    """The bonded piece of a layer's data file (the piece of most spheres, as free_bending.in loads;
+    carried: every sphere with a bond, as wave.in's fix ice/water carries them) with the material's
+    k^n, k^s, k_b [Pa/m] and the width the layer stands for [m]."""
 
-    def __init__(self, path, kn, ks, kb, width, tol=0.01):
-        self.length, x, y, r, m = layer(path)
+    def __init__(self, path, kn, ks, kb, width, tol=0.01, carried=False):
+        self.xlo, self.length, x, y, r, m = layer(path)
         i, j, dx, dy = pairs(x, y, r, self.length, tol)
         self.atoms, self.bonds = len(x), len(i)
         overlapping = int((np.hypot(dx, dy) < r[i] + r[j]).sum())
@@ -140,7 +174,7 @@ class Floe:
             raise ValueError("%s: %d bonded pairs overlap at rest: their contacts would act, which the linear floe "
                              "leaves out" % (path, overlapping))
         label = pieces(len(x), i, j)
-        keep = label == np.bincount(label).argmax()
+        keep = np.bincount(np.r_[i, j], minlength=len(x)) > 0 if carried else label == np.bincount(label).argmax()
         index = np.cumsum(keep) - 1
         inside = keep[i] & keep[j]
         self.x, self.y, self.r, self.m = x[keep], y[keep], r[keep], m[keep]
@@ -184,7 +218,7 @@ class Floe:
         so the translations, K's null space, are not among the modes."""
         from scipy.sparse import bmat, csc_matrix, diags
         from scipy.sparse.linalg import LinearOperator, eigsh, splu
-        n, M, k = self.n, self.m.sum(), 2 * PI / self.length
+        n, M = self.n, self.m.sum()
         Mv = np.repeat(self.m, 3)
         Mv[2::3] = 0.4 * self.m * self.r ** 2
         C = np.zeros((3 * n, 2))
@@ -192,12 +226,51 @@ class Floe:
         lu = splu(bmat([[self.K, csc_matrix(C)], [csc_matrix(C.T), None]], format="csc"))
         inverse = LinearOperator((3 * n, 3 * n), matvec=lambda b: lu.solve(np.r_[np.ravel(b), 0.0, 0.0])[:3 * n])
         lam, vec = eigsh(self.K, k=count, M=diags(Mv), sigma=0.0, which="LM", OPinv=inverse)
-        out = []
-        for l, v in sorted(zip(lam, vec.T), key=lambda e: e[0]):
-            uy = v[1::3]
-            ac = 2 * (self.m * uy * np.cos(k * self.x)).sum() / M
-            as_ = 2 * (self.m * uy * np.sin(k * self.x)).sum() / M
-            omega = math.sqrt(max(l, 0.0))
-            out.append({"omega": omega, "angle": math.remainder(math.atan2(as_, ac), PI),
-                        "share": float(0.5 * M * (ac ** 2 + as_ ** 2) / (self.m * uy ** 2).sum())})
-        return out
+        return sorted((dict(self._share(v, M), omega=math.sqrt(max(l, 0.0))) for l, v in zip(lam, vec.T)),
+                      key=lambda md: md["omega"])
+
+    def _share(self, v, M):
+        """A mode's omega-free summary: its angle from cos k x and the share of its vertical motion
+        on cos k x and sin k x (k = 2 pi / L)."""
+        k, uy = 2 * PI / self.length, v[1::3]
+        ac = 2 * (self.m * uy * np.cos(k * self.x)).sum() / M
+        as_ = 2 * (self.m * uy * np.sin(k * self.x)).sum() / M
+        return {"angle": math.remainder(math.atan2(as_, ac), PI),
+                "share": float(0.5 * M * (ac ** 2 + as_ ** 2) / (self.m * uy ** 2).sum())}
+
+    def water_modes(self, near, depth, rho_w, gravity=9.81, columns=None, count=6):
+        """The `count` modes of the floe on water nearest omega = near [rad/s], per mode omega and
+        _share()'s angle and share, in order of omega. columns: fix ice/water's N (None: its auto,
+        the 5-smooth number nearest L over 2 mean diameters of the carried spheres); each sphere in
+        the column of its x at rest, as the fix's. Shift-invert at near^2: the added mass is a
+        dense N x N term, so (K_s - sigma rho_w S P^T C P) x = b is solved through the columns
+        (K_s = K + G P^T P - sigma M, sparse, factored once)."""
+        from scipy.linalg import circulant, solve
+        from scipy.sparse import coo_matrix, diags
+        from scipy.sparse.linalg import LinearOperator, eigsh, splu
+        n, M = self.n, self.m.sum()
+        N = columns or smooth_size(int(self.length / (2 * 2 * self.r.mean())))
+        S = self.length / N * self.width
+        col = np.mod(np.floor((self.x - self.xlo) / (self.length / N)).astype(int), N)
+        mass = np.bincount(col, weights=self.m, minlength=N)
+        P = coo_matrix((self.m / mass[col], (col, 3 * np.arange(n) + 1)), shape=(N, 3 * n)).tocsc()
+        kk = 2 * PI * np.minimum(np.arange(N), N - np.arange(N)) / self.length
+        symbol = np.r_[0.0, 1 / (kk[1:] * np.tanh(kk[1:] * depth))]
+        C = circulant(np.real(np.fft.ifft(symbol)))
+        Mv = np.repeat(self.m, 3)
+        Mv[2::3] = 0.4 * self.m * self.r ** 2
+        sigma = near ** 2
+        A = (self.K + rho_w * gravity * S * (P.T @ P)).tocsc()
+        lu = splu((A - sigma * diags(Mv)).tocsc())
+        U = P.T.toarray()
+        G = U.T @ lu.solve(U)
+        Cw = sigma * rho_w * S * C
+        def inverse(b):
+            x = lu.solve(np.ravel(b))
+            y = solve(np.eye(N) - Cw @ G, Cw @ (U.T @ x))
+            return x + lu.solve(U @ y)
+        mass_op = LinearOperator((3 * n, 3 * n), matvec=lambda v: Mv * np.ravel(v) + rho_w * S * (P.T @ (C @ (P @ np.ravel(v)))))
+        lam, vec = eigsh(A, k=count, M=mass_op, sigma=sigma, which="LM",
+                         OPinv=LinearOperator((3 * n, 3 * n), matvec=inverse))
+        return sorted((dict(self._share(v, M), omega=math.sqrt(max(l, 0.0))) for l, v in zip(lam, vec.T)),
+                      key=lambda md: md["omega"])

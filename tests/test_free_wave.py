@@ -34,7 +34,10 @@ dispersion: issue #16's check 2 by scripts/free-wave-check --k 0.36 (coarse sphe
         have a partner within create_ice_bonds' tolerance (counted here from the data file), and
         each of the floe's two standing shapes rings on water, started travelling, within 1 % of
         the dispersion relation with that shape's own rigidity from its vibration in vacuum (and
-        so does the standing start's well excited shape). The same check with the rattlers
+        so does the standing start's well excited shape), and within 0.5 % of the frequency of the
+        linear floe's mode on the same water (scripts/floe_linear.py: an eigenproblem of the bonds'
+        stiffness and fix ice/water's columns, buoyancy and added mass, independent of the engine's
+        steps and solve; 0.01-0.07 % measured). The same check with the rattlers
         in the water (before they were left dry) missed by +3.2 and +2.9 %: a rattler given the
         water's pressure by mass share, with no bond to hold it, swings against the floe.
 riders: a flat floe at rest with its rattlers lifted 2 m (tests/decks/riders.in): with 'riders all'
@@ -208,6 +211,13 @@ if mode == "dispersion":
         lmp.check(moving["omega"] and all(abs(g) < 0.01 for g in gaps),
                   "shape at %+.2f rad (E_free %.3f GPa): water omega against the relation with it: %s (within 1 %%)"
                   % (vac["angle"], vac["E_free"] / 1e9, ", ".join("%+.2f %%" % (100 * g) for g in gaps)))
+        # the same shape against the linear floe's mode on the same water (scripts/floe_linear.py: the
+        # bonds' stiffness from the data file, the fix's columns, buoyancy and added mass; no plate)
+        lw = vac["water_linear"]
+        near = [w["omega"] / lw["omega"] - 1 for w in (moving, standing) if w["omega"] and w["share"] > 0.3]
+        lmp.check(abs(math.sin(lw["angle"] - moving["angle"])) < 0.1 and all(abs(g) < 0.005 for g in near),
+                  "the linear floe on water: a mode at %+.2f rad, %.5f rad/s; the run's against it: %s (within 0.5 %%)"
+                  % (lw["angle"], lw["omega"], ", ".join("%+.3f %%" % (100 * g) for g in near)))
     sys.exit(0)
 
 spec = lmp.make_packing(os.path.join(OUT, "floe.data"), 2 * math.pi / 0.6, 1.0, 2)
