@@ -42,10 +42,11 @@ K = 0.6
 floe = lmp.make_packing(os.path.join(OUT, "floe.data"), 2 * math.pi / K, 1.0, 1)
 D, dt = 0.1, 1.24e-5
 length, atoms = wc.data_spheres(floe)
+k = 2 * math.pi / length   # the floe's own wavenumber (its box is a little longer than asked), as free-wave-check's
 m = (atoms[:, 4] * math.pi / 6 * atoms[:, 3] ** 3).sum() / (length * D)
-omega = math.sqrt(1.5e9 / 12 * K ** 4 / m)    # a rigidity near the floe's: sets the damping and the run's length
+omega = math.sqrt(1.5e9 / 12 * k ** 4 / m)    # a rigidity near the floe's: sets the damping and the run's length
 
-st = fwc.static_bending(floe, os.path.join(OUT, "static"), D, dt, None, K, omega)
+st = fwc.static_bending(floe, os.path.join(OUT, "static"), D, dt, None, k, omega)
 lmp.check(st["piece"] < st["spheres"] and st["settled"] < 1e-5,
           "the bonded piece (%d of %d spheres) is loaded and settles: its responses move by %.1e over the last "
           "quarter" % (st["piece"], st["spheres"], st["settled"]))
@@ -60,14 +61,14 @@ E_imposed = float(np.mean([f["E_bend"] for f in wc.bending(run, floe, fwc.AMPLIT
 lmp.check(E_imposed >= 0.5 * (E[0] + E[1]) and E[0] > E_imposed / 3,
           "the imposed test's %.3f GPa bounds the static rigidities' mean %.3f GPa from above, within 3x"
           % (E_imposed / 1e9, 0.5 * (E[0] + E[1]) / 1e9))
-small = fwc.static_bending(floe, os.path.join(OUT, "static_1Pa"), D, dt, None, K, omega, p=1.0)
+small = fwc.static_bending(floe, os.path.join(OUT, "static_1Pa"), D, dt, None, k, omega, p=1.0)
 rel = np.abs(np.array(small["compliance"]) - np.array(st["compliance"])).max() / np.abs(st["compliance"]).max()
 lmp.check(rel < 1e-3, "1 Pa against 10 Pa: the same compliance within %.1e (linear)" % rel)
 
 # the same loads on the floe's linear stiffness (scripts/floe_linear.py: the bond law assembled from
 # the data file, a direct solve), an independent way to the same compliance
 fl = fwc.fl
-lin = fwc.linear_floe(floe, K, D, None, D)
+lin = fwc.linear_floe(floe, k, D, None, D)
 rel = np.abs(np.array(lin["compliance"]) - np.array(st["compliance"])).max() / np.abs(st["compliance"]).max()
 lmp.check(lin["piece"] == st["piece"] and lin["wraps"] and rel < 1e-3,
           "the linear floe (%d spheres in its piece, its bonds closing around x) answers the loads as the engine's "
