@@ -43,7 +43,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 def bond_constants(material, D):
     """k^n, k^s, k_b [Pa/m] of the decks' bonds (Eq. 12, `moments seed`: k_b = k^s) for a material
     file of scripts/calibrate (None: the seed's, input/common/seed_ice.in) and the mean diameter D:
-    k^n = stiffness E / D, k^s = shear_ratio k^n (the seed's 1 / 2(1 + nu_dem))."""
+    k^n = stiffness E / D, k^s = shear_ratio k^n (the seed's 1 / 2(1 + nu_dem)), E and nu_dem as
+    seed_ice.in sets them (a material file of scripts/calibrate leaves them; a deck's -var E is
+    not seen here)."""
     def value(text, name):
         m = re.search(r"^variable\s+%s\s+(?:index|equal)\s+([-+0-9.eE]+)\s" % name, text, re.M)
         return float(m.group(1)) if m else None
@@ -112,21 +114,22 @@ def pieces(n, i, j):
     return connected_components(coo_matrix((np.ones(len(i)), (i, j)), shape=(n, n)), directed=False)[1]
 
 
-def wraps(n, i, j, dx, length):
-    """Whether the bonds i-j (x vectors dx, nearest image) close a ring around the periodic x:
-    the spheres placed along a spanning tree of the bonds, from sphere i[0]'s piece, and some bond
-    then spans a period more or less than its dx (a piece that does not wrap is a floe cut across,
-    free at both ends, whatever its bonds per section)."""
+def unwrap(n, i, j, dx, length, start):
+    """The piece of sphere `start` through the bonds i-j (x vectors dx, nearest image) laid out
+    along a spanning tree of its bonds: each sphere's x from start's (NaN outside the piece), and
+    whether the bonds close a ring around the periodic x (some bond then spans a period more or
+    less than its dx; a cycle's mismatch is a whole number of periods). A piece that does not
+    wrap is a floe cut across, free at both ends, whatever its bonds per section."""
     from scipy.sparse import coo_matrix
     from scipy.sparse.csgraph import breadth_first_order
     g = coo_matrix((np.r_[dx, -dx] + 0.0, (np.r_[i, j], np.r_[j, i])), shape=(n, n)).tocsr()
-    order, parent = breadth_first_order(g, i[0], directed=True, return_predecessors=True)
+    order, parent = breadth_first_order(g, start, directed=True, return_predecessors=True)
     X = np.full(n, np.nan)
     X[order[0]] = 0.0
     for a in order[1:]:
         X[a] = X[parent[a]] + g[parent[a], a]
     seen = ~np.isnan(X[i])
-    return bool((np.abs(X[j[seen]] - X[i[seen]] - dx[seen]) > 0.5 * length).any())
+    return X, bool((np.abs(X[j[seen]] - X[i[seen]] - dx[seen]) > 0.5 * length).any())
 
 
 def closes(path, tol=0.01):
@@ -135,8 +138,8 @@ def closes(path, tol=0.01):
     _, length, x, y, r, _ = layer(path)
     i, j, dx, _ = pairs(x, y, r, length, tol)
     label = pieces(len(x), i, j)
-    inside = label[i] == np.bincount(label).argmax()
-    return wraps(len(x), i[inside], j[inside], dx[inside], length)
+    start = int(np.argmax(label == np.bincount(label).argmax()))
+    return unwrap(len(x), i, j, dx, length, start)[1]
 
 
 def stiffness(n, i, j, dx, dy, r, kn, ks, kb):
@@ -181,53 +184,82 @@ class Floe:
         self.n = len(self.x)
         self.i, self.j, self.dx = index[i[inside]], index[j[inside]], dx[inside]
         self.K = stiffness(self.n, self.i, self.j, self.dx, dy[inside], self.r, kn, ks, kb)
-        self.width = width
+        self.width, self.carried = width, carried
+        largest = label[keep] == np.bincount(label).argmax()
+        X, self.ring = unwrap(self.n, self.i, self.j, self.dx, self.length, int(np.argmax(largest)))
+        # a cut piece's rigid rotation about its centre (unit spin), a motion without strain
+        self.rotation = np.zeros(3 * self.n)
+        if not self.ring:
+            X = X[largest] - (self.m[largest] * X[largest]).sum() / self.m[largest].sum()
+            Y = self.y[largest] - (self.m[largest] * self.y[largest]).sum() / self.m[largest].sum()
+            at = np.flatnonzero(largest)
+            self.rotation[3 * at], self.rotation[3 * at + 1], self.rotation[3 * at + 2] = -Y, X, 1.0
 
     def wraps(self):
-        """Whether the piece's bonds close around the periodic x (False: a floe cut across)."""
-        return wraps(self.n, self.i, self.j, self.dx, self.length)
+        """Whether the largest piece's bonds close around the periodic x (False: a floe cut across)."""
+        return self.ring
+
+    def _rigid(self, weights):
+        """The piece's rigid motions as columns, times weights (per unknown): the two translations,
+        and for a cut piece its rotation too (the null space of K)."""
+        n = self.n
+        T = np.zeros((3 * n, 2 if self.ring else 3))
+        T[0::3, 0] = T[1::3, 1] = 1.0
+        if not self.ring:
+            T[:, 2] = self.rotation
+        return T * weights[:, None]
 
     def mass_per_area(self):
         return self.m.sum() / (self.length * self.width)
 
     def static_compliance(self, p=10.0):
-        """The responses W_cos, W_sin (free_bending.in's mass-weighted amplitudes) to the loads
-        p cos(k x - phase), phase 0 and pi/2, k = 2 pi / L of the floe's box, as the 2 x 2
-        compliance on cos k x, sin k x per Pa (the layout of free-wave-check's static_bending)."""
+        """The responses W_cos, W_sin (free_bending.in's mass-weighted amplitudes on cos and sin
+        less their means over the piece) to the loads p cos(k x - phase), phase 0 and pi/2,
+        k = 2 pi / L of the floe's box, as the 2 x 2 compliance on cos k x, sin k x per Pa (the
+        layout of free-wave-check's static_bending); None for a piece cut across, which such a
+        load (it has a moment) turns without end."""
+        if self.carried:
+            raise ValueError("Floe(carried=True) holds every bonded piece: this is the largest piece's (carried=False)")
         from scipy.sparse import bmat, csc_matrix
         from scipy.sparse.linalg import splu
+        if not self.ring:
+            return None
         n, M, k = self.n, self.m.sum(), 2 * PI / self.length
-        T = np.zeros((3 * n, 2))   # the piece's sums of u_x and u_y held at 0
-        T[0::3, 0] = T[1::3, 1] = 1.0
+        T = self._rigid(np.ones(3 * n))   # the piece's sums of u_x and u_y held at 0 (the deck's uniform damping)
         lu = splu(bmat([[self.K, csc_matrix(T)], [csc_matrix(T.T), None]], format="csc"))
+        mean_free = lambda f: f - (self.m * f).sum() / M
         w = {}
         for phase in (0.0, PI / 2):
-            c = np.cos(k * self.x - phase)
+            c, s = mean_free(np.cos(k * self.x - phase)), mean_free(np.sin(k * self.x - phase))
             f = np.zeros(3 * n + 2)
-            f[1:3 * n:3] = self.m * p * (c - (self.m * c).sum() / M) / self.mass_per_area()
+            f[1:3 * n:3] = self.m * p * c / self.mass_per_area()
             uy = lu.solve(f)[1:3 * n:3]
-            w[phase] = (2 * (self.m * uy * c).sum() / M, 2 * (self.m * uy * np.sin(k * self.x - phase)).sum() / M)
+            w[phase] = (2 * (self.m * uy * c).sum() / M, 2 * (self.m * uy * s).sum() / M)
         (c0, s0), (c1, s1) = w[0.0], w[PI / 2]
         return np.array([[c0, -s1], [s0, c1]]) / p
 
     def vacuum_modes(self, count=2):
-        """The `count` lowest modes of the piece in vacuum (its two translations excluded): per mode
+        """The `count` lowest modes of the piece in vacuum but its two translations: per mode
         omega [rad/s], its angle from cos k x (mod pi, k = 2 pi / L) and the share of its vertical
-        motion sum m u_y^2 on cos k x and sin k x. Shift-invert at 0 with
-        the inverse taken on the motions M-orthogonal to the translations (a saddle-point solve),
-        so the translations, K's null space, are not among the modes."""
+        motion sum m u_y^2 on cos k x and sin k x. A piece cut across has a third motion without
+        strain, its rigid rotation (the tilt): it is the first mode, omega 0 exactly. Shift-invert
+        at 0 with the inverse taken on the motions M-orthogonal to the rigid ones (a saddle-point
+        solve), so that K's null space is not among the modes it finds."""
+        if self.carried:
+            raise ValueError("Floe(carried=True) holds every bonded piece: this is the largest piece's (carried=False)")
         from scipy.sparse import bmat, csc_matrix, diags
         from scipy.sparse.linalg import LinearOperator, eigsh, splu
         n, M = self.n, self.m.sum()
         Mv = np.repeat(self.m, 3)
         Mv[2::3] = 0.4 * self.m * self.r ** 2
-        C = np.zeros((3 * n, 2))
-        C[0::3, 0] = C[1::3, 1] = self.m
+        C = self._rigid(Mv)
+        extra = C.shape[1]
         lu = splu(bmat([[self.K, csc_matrix(C)], [csc_matrix(C.T), None]], format="csc"))
-        inverse = LinearOperator((3 * n, 3 * n), matvec=lambda b: lu.solve(np.r_[np.ravel(b), 0.0, 0.0])[:3 * n])
-        lam, vec = eigsh(self.K, k=count, M=diags(Mv), sigma=0.0, which="LM", OPinv=inverse)
-        return sorted((dict(self._share(v, M), omega=math.sqrt(max(l, 0.0))) for l, v in zip(lam, vec.T)),
-                      key=lambda md: md["omega"])
+        inverse = LinearOperator((3 * n, 3 * n), matvec=lambda b: lu.solve(np.r_[np.ravel(b), np.zeros(extra)])[:3 * n])
+        tilt = [] if self.ring else [dict(self._share(self.rotation, M), omega=0.0)]
+        lam, vec = eigsh(self.K, k=count - len(tilt), M=diags(Mv), sigma=0.0, which="LM", OPinv=inverse)
+        return tilt + sorted((dict(self._share(v, M), omega=math.sqrt(max(l, 0.0))) for l, v in zip(lam, vec.T)),
+                             key=lambda md: md["omega"])
 
     def _share(self, v, M):
         """A mode's omega-free summary: its angle from cos k x and the share of its vertical motion
@@ -245,7 +277,7 @@ class Floe:
         the column of its x at rest, as the fix's. Shift-invert at near^2: the added mass is a
         dense N x N term, so (K_s - sigma rho_w S P^T C P) x = b is solved through the columns
         (K_s = K + G P^T P - sigma M, sparse, factored once)."""
-        from scipy.linalg import circulant, solve
+        from scipy.linalg import circulant, lu_factor, lu_solve
         from scipy.sparse import coo_matrix, diags
         from scipy.sparse.linalg import LinearOperator, eigsh, splu
         n, M = self.n, self.m.sum()
@@ -263,12 +295,11 @@ class Floe:
         A = (self.K + rho_w * gravity * S * (P.T @ P)).tocsc()
         lu = splu((A - sigma * diags(Mv)).tocsc())
         U = P.T.toarray()
-        G = U.T @ lu.solve(U)
         Cw = sigma * rho_w * S * C
+        schur = lu_factor(np.eye(N) - Cw @ (U.T @ lu.solve(U)))   # I - C_w U^T K_s^-1 U, the columns' system
         def inverse(b):
             x = lu.solve(np.ravel(b))
-            y = solve(np.eye(N) - Cw @ G, Cw @ (U.T @ x))
-            return x + lu.solve(U @ y)
+            return x + lu.solve(U @ lu_solve(schur, Cw @ (U.T @ x)))
         mass_op = LinearOperator((3 * n, 3 * n), matvec=lambda v: Mv * np.ravel(v) + rho_w * S * (P.T @ (C @ (P @ np.ravel(v)))))
         lam, vec = eigsh(A, k=count, M=mass_op, sigma=sigma, which="LM",
                          OPinv=LinearOperator((3 * n, 3 * n), matvec=inverse))

@@ -19,8 +19,11 @@ parameters, no friction):
     bonds close around the period, and its lowest vacuum mode rings as the softer static shape
     within 5 % (3 % measured: the mode is not exactly a sinusoid);
   - the same floe cut across (the spheres right of L/2 moved 5 cm on, the box 5 cm longer: no
-    bond crosses x = L/2): its bonds no longer wrap, and its lowest mode is a rigid tilt
-    (omega below 1e-3 of the next mode's), a sawtooth in x (6/pi^2 of it on cos and sin k x)."""
+    bond crosses x = L/2): its bonds no longer wrap (floe_linear.closes and the Floe's own test),
+    its rigid rotation strains no bond where the whole floe's does, its first mode is that tilt,
+    a sawtooth in x (6/pi^2 of it on cos and sin k x), and its next one rings as the first
+    bending mode of a free-free Euler-Bernoulli beam, (4.730 / 2 pi)^2 of the whole floe's at k
+    (the mean of its two shapes), within 5 %; a static load with a moment has no answer (None)."""
 import importlib.machinery
 import math
 import os
@@ -68,12 +71,14 @@ lmp.check(rel < 1e-3, "1 Pa against 10 Pa: the same compliance within %.1e (line
 # the same loads on the floe's linear stiffness (scripts/floe_linear.py: the bond law assembled from
 # the data file, a direct solve), an independent way to the same compliance
 fl = fwc.fl
-lin = fwc.linear_floe(floe, k, D, None, D)
+lin, _ = fwc.linear_floe(floe, k, D, None, D)
 rel = np.abs(np.array(lin["compliance"]) - np.array(st["compliance"])).max() / np.abs(st["compliance"]).max()
-lmp.check(lin["piece"] == st["piece"] and lin["wraps"] and rel < 1e-3,
+lmp.check(lin["piece"] == st["piece"] and lin["wraps"] and rel < 1e-3 and lin["asymmetry"] < 1e-9,
           "the linear floe (%d spheres in its piece, its bonds closing around x) answers the loads as the engine's "
-          "damped run within %.1e" % (lin["piece"], rel))
-mode = lin["modes"][0]
+          "damped run within %.1e; its compliance symmetric to %.1e (the solve is exact: Maxwell-Betti)"
+          % (lin["piece"], rel, lin["asymmetry"]))
+whole = [md for md in lin["modes"][:2]]
+mode = whole[0]
 lmp.check(abs(mode["E"] / min(E) - 1) < 0.05 and mode["share"] > 0.95,
           "its lowest vacuum mode: %.2f rad/s, %.3f GPa (the softer static shape %.3f GPa), %.3f of it on cos and "
           "sin k x" % (mode["omega"], mode["E"] / 1e9, min(E) / 1e9, mode["share"]))
@@ -91,9 +96,20 @@ for n, l in enumerate(lines):
         lines[n] = " ".join(w)
 cut = os.path.join(OUT, "floe_cut.data")
 open(cut, "w").write("\n".join(lines) + "\n")
+closes_cut = fl.closes(cut)
 f = fl.Floe(cut, *fl.bond_constants(None, D), width=D)
+ring = fl.Floe(floe, *fl.bond_constants(None, D), width=D)
+strain = lambda g, u: float(u @ (g.K @ u)) / (g.K.diagonal().max() * float(u @ u))
+turn = np.zeros(3 * ring.n)   # the whole floe turned rigidly by the same rule (its x from the data file)
+turn[0::3], turn[1::3], turn[2::3] = -(ring.y - ring.y.mean()), ring.x - ring.x.mean(), 1.0
+lmp.check(not f.wraps() and closes_cut is False and strain(f, f.rotation) < 1e-12 and strain(ring, turn) > 1e-6,
+          "cut across, the floe's bonds no longer wrap, and its rigid rotation strains no bond (%.1e of the stiffest "
+          "unknown's stiffness; the whole floe turned: %.1e)" % (strain(f, f.rotation), strain(ring, turn)))
 tilt, bend = f.vacuum_modes(2)
-lmp.check(not f.wraps() and tilt["omega"] < 1e-3 * bend["omega"]
-          and abs(tilt["share"] - 6 / math.pi ** 2) < 0.05,
-          "cut across, the floe does not wrap and its lowest mode is a rigid tilt: %.1e rad/s (the next %.1f), %.3f of "
-          "it on cos and sin k x (a sawtooth: 6/pi^2 = 0.608)" % (tilt["omega"], bend["omega"], tilt["share"]))
+free_free = (4.7300 / (2 * math.pi)) ** 2 * 0.5 * (whole[0]["omega"] + whole[1]["omega"])
+lmp.check(f.static_compliance() is None and tilt["omega"] == 0 and abs(tilt["share"] - 6 / math.pi ** 2) < 0.05
+          and abs(bend["omega"] / free_free - 1) < 0.05,
+          "its modes: the tilt, a sawtooth in x (%.3f of it on cos and sin k x; 6/pi^2 = 0.608), then a free-free "
+          "beam's first bending mode at %.1f rad/s against Euler-Bernoulli's (4.730 / kL)^2 = 0.5667 of the whole "
+          "floe's two at k (%.1f rad/s); no static answer (no equilibrium under a load with a moment)"
+          % (tilt["share"], bend["omega"], free_free))

@@ -208,16 +208,16 @@ if mode == "dispersion":
                                            counts.mean()))
     for vac, moving, standing in zip(row["vacuum"], row["travelling"], row["standing"]):
         gaps = [w["omega"] / vac["expect"] - 1 for w in (moving, standing) if w["omega"] and w["share"] > 0.3]
-        lmp.check(moving["omega"] and all(abs(g) < 0.01 for g in gaps),
+        lmp.check(moving["omega"] and gaps and all(abs(g) < 0.01 for g in gaps),
                   "shape at %+.2f rad (E_free %.3f GPa): water omega against the relation with it: %s (within 1 %%)"
                   % (vac["angle"], vac["E_free"] / 1e9, ", ".join("%+.2f %%" % (100 * g) for g in gaps)))
         # the same shape against the linear floe's mode on the same water (scripts/floe_linear.py: the
         # bonds' stiffness from the data file, the fix's columns, buoyancy and added mass; no plate)
         lw = vac["water_linear"]
-        near = [w["omega"] / lw["omega"] - 1 for w in (moving, standing) if w["omega"] and w["share"] > 0.3]
-        lmp.check(abs(math.sin(lw["angle"] - moving["angle"])) < 0.1 and all(abs(g) < 0.005 for g in near),
+        off = [w["omega"] / lw["omega"] - 1 for w in (moving, standing) if w["omega"] and w["share"] > 0.3]
+        lmp.check(abs(math.sin(lw["angle"] - moving["angle"])) < 0.1 and off and all(abs(g) < 0.005 for g in off),
                   "the linear floe on water: a mode at %+.2f rad, %.5f rad/s; the run's against it: %s (within 0.5 %%)"
-                  % (lw["angle"], lw["omega"], ", ".join("%+.3f %%" % (100 * g) for g in near)))
+                  % (lw["angle"], lw["omega"], ", ".join("%+.3f %%" % (100 * g) for g in off)))
     sys.exit(0)
 
 spec = lmp.make_packing(os.path.join(OUT, "floe.data"), 2 * math.pi / 0.6, 1.0, 2)
