@@ -199,15 +199,32 @@ class Floe:
         """Whether the largest piece's bonds close around the periodic x (False: a floe cut across)."""
         return self.ring
 
-    def _rigid(self, weights):
-        """The piece's rigid motions as columns, times weights (per unknown): the two translations,
-        and for a cut piece its rotation too (the null space of K)."""
-        n = self.n
-        T = np.zeros((3 * n, 2 if self.ring else 3))
+    def _rigid(self):
+        """The piece's rigid motions as columns: the two translations, and for a cut piece its
+        rotation too (the null space of K)."""
+        T = np.zeros((3 * self.n, 2 if self.ring else 3))
         T[0::3, 0] = T[1::3, 1] = 1.0
         if not self.ring:
             T[:, 2] = self.rotation
-        return T * weights[:, None]
+        return T
+
+    def _singular_solve(self, T, C):
+        """x -> the solution of K x = b - C mu with T^T C mu = T^T b (b less what K cannot take) and
+        C^T x = 0 (no rigid motion in x), T the rigid motions: a sparse LU of K with the unknowns
+        that fix those motions removed (one sphere's u_x and u_y; for a cut piece also u_y of the
+        sphere farthest along it), not a saddle-point system, whose dense constraint rows would
+        fill the factors (8 minutes at the seed's 10,000 spheres, against a second)."""
+        from scipy.sparse.linalg import splu
+        pinned = [0, 1] if self.ring else [0, 1, 3 * int(np.argmax(np.abs(self.rotation[1::3] - self.rotation[1]))) + 1]
+        free = np.setdiff1d(np.arange(3 * self.n), pinned)
+        lu = splu(self.K[free][:, free].tocsc())
+        TC, CT = np.linalg.inv(T.T @ C), np.linalg.inv(C.T @ T)
+        def solve(b):
+            b = np.ravel(b) - C @ (TC @ (T.T @ np.ravel(b)))
+            x = np.zeros(3 * self.n)
+            x[free] = lu.solve(b[free])
+            return x - T @ (CT @ (C.T @ x))
+        return solve
 
     def mass_per_area(self):
         return self.m.sum() / (self.length * self.width)
@@ -220,20 +237,18 @@ class Floe:
         load (it has a moment) turns without end."""
         if self.carried:
             raise ValueError("Floe(carried=True) holds every bonded piece: this is the largest piece's (carried=False)")
-        from scipy.sparse import bmat, csc_matrix
-        from scipy.sparse.linalg import splu
         if not self.ring:
             return None
         n, M, k = self.n, self.m.sum(), 2 * PI / self.length
-        T = self._rigid(np.ones(3 * n))   # the piece's sums of u_x and u_y held at 0 (the deck's uniform damping)
-        lu = splu(bmat([[self.K, csc_matrix(T)], [csc_matrix(T.T), None]], format="csc"))
+        T = self._rigid()
+        solve = self._singular_solve(T, T)   # the piece's sums of u_x and u_y held at 0 (the deck's uniform damping)
         mean_free = lambda f: f - (self.m * f).sum() / M
         w = {}
         for phase in (0.0, PI / 2):
             c, s = mean_free(np.cos(k * self.x - phase)), mean_free(np.sin(k * self.x - phase))
-            f = np.zeros(3 * n + 2)
-            f[1:3 * n:3] = self.m * p * c / self.mass_per_area()
-            uy = lu.solve(f)[1:3 * n:3]
+            f = np.zeros(3 * n)
+            f[1::3] = self.m * p * c / self.mass_per_area()
+            uy = solve(f)[1::3]
             w[phase] = (2 * (self.m * uy * c).sum() / M, 2 * (self.m * uy * s).sum() / M)
         (c0, s0), (c1, s1) = w[0.0], w[PI / 2]
         return np.array([[c0, -s1], [s0, c1]]) / p
@@ -243,32 +258,33 @@ class Floe:
         omega [rad/s], its angle from cos k x (mod pi, k = 2 pi / L) and the share of its vertical
         motion sum m u_y^2 on cos k x and sin k x. A piece cut across has a third motion without
         strain, its rigid rotation (the tilt): it is the first mode, omega 0 exactly. Shift-invert
-        at 0 with the inverse taken on the motions M-orthogonal to the rigid ones (a saddle-point
-        solve), so that K's null space is not among the modes it finds."""
+        at 0 with the inverse taken on the motions M-orthogonal to the rigid ones
+        (_singular_solve), so that K's null space is not among the modes it finds."""
         if self.carried:
             raise ValueError("Floe(carried=True) holds every bonded piece: this is the largest piece's (carried=False)")
-        from scipy.sparse import bmat, csc_matrix, diags
-        from scipy.sparse.linalg import LinearOperator, eigsh, splu
+        from scipy.sparse import diags
+        from scipy.sparse.linalg import LinearOperator, eigsh
         n, M = self.n, self.m.sum()
         Mv = np.repeat(self.m, 3)
         Mv[2::3] = 0.4 * self.m * self.r ** 2
-        C = self._rigid(Mv)
-        extra = C.shape[1]
-        lu = splu(bmat([[self.K, csc_matrix(C)], [csc_matrix(C.T), None]], format="csc"))
-        inverse = LinearOperator((3 * n, 3 * n), matvec=lambda b: lu.solve(np.r_[np.ravel(b), np.zeros(extra)])[:3 * n])
+        T = self._rigid()
+        inverse = LinearOperator((3 * n, 3 * n), matvec=self._singular_solve(T, T * Mv[:, None]))
         tilt = [] if self.ring else [dict(self._share(self.rotation, M), omega=0.0)]
         lam, vec = eigsh(self.K, k=count - len(tilt), M=diags(Mv), sigma=0.0, which="LM", OPinv=inverse)
         return tilt + sorted((dict(self._share(v, M), omega=math.sqrt(max(l, 0.0))) for l, v in zip(lam, vec.T)),
                              key=lambda md: md["omega"])
 
     def _share(self, v, M):
-        """A mode's omega-free summary: its angle from cos k x and the share of its vertical motion
-        on cos k x and sin k x (k = 2 pi / L)."""
+        """A mode's omega-free summary: its angle from cos k x, the share of its vertical motion on
+        cos k x and sin k x (k = 2 pi / L), and how vertical it is (sum m u_y^2 over its kinetic
+        form: 0 for a sliding in x, whose share is then the noise's)."""
         k, uy = 2 * PI / self.length, v[1::3]
         ac = 2 * (self.m * uy * np.cos(k * self.x)).sum() / M
         as_ = 2 * (self.m * uy * np.sin(k * self.x)).sum() / M
+        kinetic = (self.m * (v[0::3] ** 2 + uy ** 2) + 0.4 * self.m * self.r ** 2 * v[2::3] ** 2).sum()
         return {"angle": math.remainder(math.atan2(as_, ac), PI),
-                "share": float(0.5 * M * (ac ** 2 + as_ ** 2) / (self.m * uy ** 2).sum())}
+                "share": float(0.5 * M * (ac ** 2 + as_ ** 2) / (self.m * uy ** 2).sum()),
+                "vertical": float((self.m * uy ** 2).sum() / kinetic)}
 
     def water_modes(self, near, depth, rho_w, gravity=9.81, columns=None, count=6):
         """The `count` modes of the floe on water nearest omega = near [rad/s], per mode omega and
