@@ -1,6 +1,7 @@
 """The layer's floe as a linear elastic structure: the stiffness matrix of its bonds, assembled
-here from the data file and the bond law, for the rigidities and vacuum modes of a floe that the
-engine's damped and free runs take long to settle (scripts/free-wave-check; issue #16's check 2).
+here from the data file and the bond law, for the rigidities and modes (in vacuum and on the
+water) of a floe that the engine's damped and free runs take long to settle, with no time step
+and no solve of the engine's (scripts/free-wave-check; issue #16's check 2).
 
 Each sphere of the layer moves in x-y and spins about z (u_x, u_y, theta). A bond of
 docs/styles/bond_ice.md between spheres i and j (rest length d along n, t = e_z x n, R the smaller
@@ -18,8 +19,9 @@ engine's static test sees it (tests/test_free_bending.py compares the two).
 
   static_compliance()  the answer to the static loads p cos(k x - phase) of
                        input/wave/free_bending.in (on the bonded piece, shared by mass, no net
-                       force; the piece's sum of u held at 0 as that deck's uniform damping does):
-                       the 2 x 2 compliance on cos k x and sin k x, from a sparse direct solve;
+                       force; the piece's sum of u held at 0 as that deck's uniform damping does;
+                       measured on cos and sin less their means): the 2 x 2 compliance on cos k x
+                       and sin k x, from a sparse direct solve; none for a floe cut across;
   vacuum_modes()       the lowest flexural modes in vacuum, K phi = omega^2 M phi (M: the
                        spheres' masses and moments of inertia 2/5 m r^2): each mode's omega, its
                        angle from cos k x and the share of its vertical motion on cos and sin k x;
@@ -27,7 +29,9 @@ engine's static test sees it (tests/test_free_bending.py compares the two).
                        added mass, docs/styles/fix_ice_water.md) nearest a frequency:
                        (K + G P^T P) phi = omega^2 (M + rho_w S P^T C P) phi, P the columns'
                        mass-weighted means of u_y, C the circulant of symbol 1/(k tanh kH) (0 for
-                       the mean), G = rho_w g S, S the column's bottom area.
+                       the mean), G = rho_w g S, S the column's bottom area;
+  closes(), wraps()    whether the bonds close a ring around the periodic x: a floe that a line
+                       of gaps cuts across has two free ends and a rigid tilt without stiffness.
 
 A module, not a command: `import floe_linear` from a script in scripts/."""
 import math
