@@ -38,10 +38,11 @@ import math
 import os
 import re
 
+import wavecases as wc
+
 import numpy as np
 
 PI = math.pi
-ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 
 
 def bond_constants(material, D):
@@ -53,28 +54,20 @@ def bond_constants(material, D):
     def value(text, name):
         m = re.search(r"^variable\s+%s\s+(?:index|equal)\s+([-+0-9.eE]+)\s" % name, text, re.M)
         return float(m.group(1)) if m else None
-    seed = open(os.path.join(ROOT, "input", "common", "seed_ice.in")).read()
+    seed = open(os.path.join(wc.ROOT, "input", "common", "seed_ice.in")).read()
     text = open(material).read() if material else ""
-    stiffness = value(text, "stiffness") or 1.0
     shear = value(text, "shear_ratio") or 1 / (2 * (1 + value(seed, "nu_dem")))
-    kn = stiffness * value(seed, "E") / D
+    kn = wc.material_stiffness(material) * value(seed, "E") / D
     return kn, shear * kn, shear * kn
 
 
 def layer(path):
     """A data file's box: its lower x and its length in x; and its spheres: x, y, radius, mass
-    (arrays, in file order)."""
-    lines = open(path).read().splitlines()
-    lo, hi = next([float(v) for v in l.split()[:2]] for l in lines if l.endswith("xlo xhi"))
-    start = lines.index("Atoms") + 2
-    rows = []
-    for l in lines[start:]:
-        if not l.strip():
-            break
-        rows.append([float(v) for v in l.split()[2:7]])
-    a = np.array(rows)
+    (arrays, in file order; wavecases' reading of the file)."""
+    (lo, hi), _, _ = wc.box_bounds(path)
+    _, a = wc.data_spheres(path)
     r = a[:, 3] / 2
-    return lo, hi - lo, a[:, 0], a[:, 1], r, a[:, 4] * 4 / 3 * PI * r ** 3
+    return lo, hi - lo, a[:, 1], a[:, 2], r, a[:, 4] * 4 / 3 * PI * r ** 3
 
 
 def smooth_size(n):
@@ -181,7 +174,8 @@ class Floe:
             raise ValueError("%s: %d bonded pairs overlap at rest: their contacts would act, which the linear floe "
                              "leaves out" % (path, overlapping))
         label = pieces(len(x), i, j)
-        keep = np.bincount(np.r_[i, j], minlength=len(x)) > 0 if carried else label == np.bincount(label).argmax()
+        biggest = label == np.bincount(label).argmax()
+        keep = np.bincount(np.r_[i, j], minlength=len(x)) > 0 if carried else biggest
         index = np.cumsum(keep) - 1
         inside = keep[i] & keep[j]
         self.x, self.y, self.r, self.m = x[keep], y[keep], r[keep], m[keep]
@@ -189,7 +183,10 @@ class Floe:
         self.i, self.j, self.dx = index[i[inside]], index[j[inside]], dx[inside]
         self.K = stiffness(self.n, self.i, self.j, self.dx, dy[inside], self.r, kn, ks, kb)
         self.width, self.carried = width, carried
-        largest = label[keep] == np.bincount(label).argmax()
+        # the kinetic form's diagonal: per sphere m, m and its moment of inertia 2/5 m r^2
+        self.inertia = np.repeat(self.m, 3)
+        self.inertia[2::3] = 0.4 * self.m * self.r ** 2
+        largest = biggest[keep]
         X, self.ring = unwrap(self.n, self.i, self.j, self.dx, self.length, int(np.argmax(largest)))
         # a cut piece's rigid rotation about its centre (unit spin), a motion without strain
         self.rotation = np.zeros(3 * self.n)
@@ -268,27 +265,27 @@ class Floe:
             raise ValueError("Floe(carried=True) holds every bonded piece: this is the largest piece's (carried=False)")
         from scipy.sparse import diags
         from scipy.sparse.linalg import LinearOperator, eigsh
-        n, M = self.n, self.m.sum()
-        Mv = np.repeat(self.m, 3)
-        Mv[2::3] = 0.4 * self.m * self.r ** 2
+        n = self.n
         T = self._rigid()
-        inverse = LinearOperator((3 * n, 3 * n), matvec=self._singular_solve(T, T * Mv[:, None]))
-        tilt = [] if self.ring else [dict(self._share(self.rotation, M), omega=0.0)]
-        lam, vec = eigsh(self.K, k=count - len(tilt), M=diags(Mv), sigma=0.0, which="LM", OPinv=inverse)
-        return tilt + sorted((dict(self._share(v, M), omega=math.sqrt(max(l, 0.0))) for l, v in zip(lam, vec.T)),
-                             key=lambda md: md["omega"])
+        inverse = LinearOperator((3 * n, 3 * n), matvec=self._singular_solve(T, T * self.inertia[:, None]))
+        tilt = [self._share(self.rotation, 0.0)] if not self.ring else []
+        lam, vec = eigsh(self.K, k=count - len(tilt), M=diags(self.inertia), sigma=0.0, which="LM", OPinv=inverse)
+        return tilt + self._summaries(lam, vec)
 
-    def _share(self, v, M):
-        """A mode's omega-free summary: its angle from cos k x, the share of its vertical motion on
-        cos k x and sin k x (k = 2 pi / L), and how vertical it is (sum m u_y^2 over its kinetic
-        form: 0 for a sliding in x, whose share is then the noise's)."""
-        k, uy = 2 * PI / self.length, v[1::3]
+    def _share(self, v, lam):
+        """A mode (vector v, eigenvalue lam = omega^2) summarized: omega, its angle from cos k x, the
+        share of its vertical motion on cos k x and sin k x (k = 2 pi / L), and how vertical it is
+        (sum m u_y^2 over its kinetic form: 0 for a sliding in x, whose share is then the noise's)."""
+        k, uy, M = 2 * PI / self.length, v[1::3], self.m.sum()
         ac = 2 * (self.m * uy * np.cos(k * self.x)).sum() / M
         as_ = 2 * (self.m * uy * np.sin(k * self.x)).sum() / M
-        kinetic = (self.m * (v[0::3] ** 2 + uy ** 2) + 0.4 * self.m * self.r ** 2 * v[2::3] ** 2).sum()
-        return {"angle": math.remainder(math.atan2(as_, ac), PI),
+        return {"omega": math.sqrt(max(lam, 0.0)), "angle": math.remainder(math.atan2(as_, ac), PI),
                 "share": float(0.5 * M * (ac ** 2 + as_ ** 2) / (self.m * uy ** 2).sum()),
-                "vertical": float((self.m * uy ** 2).sum() / kinetic)}
+                "vertical": float((self.m * uy ** 2).sum() / (self.inertia * v * v).sum())}
+
+    def _summaries(self, lam, vec):
+        """The modes of an eigensolve, summarized (_share), in order of omega."""
+        return sorted((self._share(v, l) for l, v in zip(lam, vec.T)), key=lambda md: md["omega"])
 
     def water_modes(self, near, depth, rho_w, gravity=9.81, columns=None, count=6):
         """The `count` modes of the floe on water nearest omega = near [rad/s], per mode omega and
@@ -300,7 +297,7 @@ class Floe:
         from scipy.linalg import circulant, lu_factor, lu_solve
         from scipy.sparse import coo_matrix, diags
         from scipy.sparse.linalg import LinearOperator, eigsh, splu
-        n, M = self.n, self.m.sum()
+        n = self.n
         N = columns or smooth_size(int(self.length / (2 * 2 * self.r.mean())))
         S = self.length / N * self.width
         col = np.mod(np.floor((self.x - self.xlo) / (self.length / N)).astype(int), N)
@@ -309,19 +306,17 @@ class Floe:
         kk = 2 * PI * np.minimum(np.arange(N), N - np.arange(N)) / self.length
         symbol = np.r_[0.0, 1 / (kk[1:] * np.tanh(kk[1:] * depth))]
         C = circulant(np.real(np.fft.ifft(symbol)))
-        Mv = np.repeat(self.m, 3)
-        Mv[2::3] = 0.4 * self.m * self.r ** 2
         sigma = near ** 2
         A = (self.K + rho_w * gravity * S * (P.T @ P)).tocsc()
-        lu = splu((A - sigma * diags(Mv)).tocsc())
+        lu = splu((A - sigma * diags(self.inertia)).tocsc())
         U = P.T.toarray()
         Cw = sigma * rho_w * S * C
         schur = lu_factor(np.eye(N) - Cw @ (U.T @ lu.solve(U)))   # I - C_w U^T K_s^-1 U, the columns' system
         def inverse(b):
             x = lu.solve(np.ravel(b))
             return x + lu.solve(U @ lu_solve(schur, Cw @ (U.T @ x)))
-        mass_op = LinearOperator((3 * n, 3 * n), matvec=lambda v: Mv * np.ravel(v) + rho_w * S * (P.T @ (C @ (P @ np.ravel(v)))))
+        mass_op = LinearOperator((3 * n, 3 * n), matvec=lambda v: self.inertia * np.ravel(v)
+                                 + rho_w * S * (P.T @ (C @ (P @ np.ravel(v)))))
         lam, vec = eigsh(A, k=count, M=mass_op, sigma=sigma, which="LM",
                          OPinv=LinearOperator((3 * n, 3 * n), matvec=inverse))
-        return sorted((dict(self._share(v, M), omega=math.sqrt(max(l, 0.0))) for l, v in zip(lam, vec.T)),
-                      key=lambda md: md["omega"])
+        return self._summaries(lam, vec)

@@ -620,11 +620,16 @@ def clear_run(run):
             ic.remove(os.path.join(run, name))
 
 
+def box_bounds(path):
+    """A data file's box: (lo, hi) in x, y and z."""
+    lines = open(path).read().splitlines()
+    return [next((float(l.split()[0]), float(l.split()[1])) for l in lines if l.endswith("%slo %shi" % (d, d)))
+            for d in "xyz"]
+
+
 def box_lengths(path):
     """A data file's box lengths in x, y and z."""
-    lines = open(path).read().splitlines()
-    return [next(float(l.split()[1]) - float(l.split()[0]) for l in lines if l.endswith("%slo %shi" % (d, d)))
-            for d in "xyz"]
+    return [hi - lo for lo, hi in box_bounds(path)]
 
 
 def data_spheres(path):

@@ -77,7 +77,7 @@ lmp.check(lin["piece"] == st["piece"] and lin["wraps"] and rel < 1e-3 and lin["a
           "the linear floe (%d spheres in its piece, its bonds closing around x) answers the loads as the engine's "
           "damped run within %.1e; its compliance symmetric to %.1e (the solve is exact: Maxwell-Betti)"
           % (lin["piece"], rel, lin["asymmetry"]))
-whole = [md for md in lin["modes"][:2]]
+whole = lin["modes"][:2]
 mode = whole[0]
 lmp.check(abs(mode["E"] / min(E) - 1) < 0.05 and mode["share"] > 0.95,
           "its lowest vacuum mode: %.2f rad/s, %.3f GPa (the softer static shape %.3f GPa), %.3f of it on cos and "
