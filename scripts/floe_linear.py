@@ -38,6 +38,7 @@ import math
 import os
 import re
 
+import icecli as ic
 import wavecases as wc
 
 import numpy as np
@@ -63,9 +64,20 @@ def bond_constants(material, D):
 
 def layer(path):
     """A data file's box: its lower x and its length in x; and its spheres: x, y, radius, mass
-    (arrays, in file order; wavecases' reading of the file)."""
-    (lo, hi), _, _ = wc.box_bounds(path)
-    _, a = wc.data_spheres(path)
+    (arrays, in file order; wavecases' reading of the file). Raises ic.BadFile, naming the file,
+    for one that is missing, empty, truncated or holds fewer spheres than its header says."""
+    try:
+        (lo, hi), _, _ = wc.box_bounds(path)
+        _, a = wc.data_spheres(path)
+        told = int(re.search(r"^\s*(\d+)\s+atoms\s*$", open(path).read(), re.M).group(1))
+    except OSError as e:
+        raise ic.BadFile("cannot read %s: %s" % (path, e.strerror or e))
+    except (StopIteration, IndexError, ValueError, AttributeError):
+        raise ic.BadFile("%s: not a complete data file (no box, no 'N atoms' line or an unreadable Atoms section)"
+                         % path)
+    if a.ndim != 2 or len(a) != told:
+        raise ic.BadFile("%s: %d spheres in its Atoms section, its header says %d: truncated?"
+                         % (path, len(a) if a.ndim == 2 else 0, told))
     r = a[:, 3] / 2
     return lo, hi - lo, a[:, 1], a[:, 2], r, a[:, 4] * 4 / 3 * PI * r ** 3
 

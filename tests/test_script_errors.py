@@ -190,6 +190,12 @@ open(os.path.join(F["root_bad"], "case2-1_coarse", "result.json"), "w").write('{
 MAT = {k: os.path.join(lmp.ROOT, "input", "materials", f) for k, f in
        (("slab", "seed_ice_D0.1_slab5.in"), ("layer", "seed_ice_D0.1.in"))}
 EXEC_NOT = F["ss.txt"]                                 # a file, not executable
+# a cut-short floe where run-wave looks for seed 97's coarse Case 2-1 floe (a seed no other test uses)
+CUT_FLOE = os.path.join(lmp.ROOT, "out", "wave", "floe_k0.09_coarse_s97.data")
+os.makedirs(os.path.dirname(CUT_FLOE), exist_ok=True)
+open(CUT_FLOE, "w").write("LIGGGHTS-ICE packing\n\n10 atoms\n1 atom types\n\n0 69.8 xlo xhi\n0 1 ylo yhi\n"
+                          "-0.1 0.1 zlo zhi\n\nAtoms\n\n1 1 0.5 0.5 0 0.2 922.5 0\n2 1 0.7 0.5 0 0.2 922.5 0\n")
+atexit.register(lambda: os.path.exists(CUT_FLOE) and os.remove(CUT_FLOE))
 MP = ["--width", 1, "--height", 1, "-o", os.path.join(W, "p.data")]
 RT = ["--coarse", "--cases", "2-1", "--root", os.path.join(W, "rt")]   # short, should nonsense be accepted
 
@@ -242,6 +248,9 @@ CASES = [
     ("render-wave", [F["run_nosxx"], "--zoom", "-1"], 2, "argument --zoom: must be a number > 0"),
     ("render-wave", [F["run_nosxx"], "--out", F["adir"]], 2, "argument --out/-o: '%s' is a folder" % F["adir"]),
     ("run-wave", ["9-9", "--exe", EXE], 2, "unknown case '9-9' (cases: 1-1"),
+    ("run-wave", ["2-1", "--coarse", "--seed", 97, "--out", os.path.join(W, "cutfloe"), "--exe", EXE], 2,
+     "the floe: %s: 2 spheres in its Atoms section, its header says 10: truncated? (remove it, and run-wave makes it "
+     "anew)" % CUT_FLOE),
     ("run-wave", ["2-1", "--np", 0, "--exe", EXE], 2, "argument --np: must be an integer >= 1, got '0'"),
     ("run-wave", ["2-1", "--tau-end", "nan", "--exe", EXE], 2, "argument --tau-end: must be a number > 0, got 'nan'"),
     ("run-wave", ["2-1", "--tau-end", 0.1, "--exe", EXE], 2, "argument --tau-end: must be at least 0.25"),
