@@ -4,7 +4,8 @@
    appends one line per broken bond, in the step it breaks, sorted by step and atom IDs:
    step time id1 id2 x y z nx ny nz mode sigma tau   (mode 1 tensile, 2 shear).
    The file is flushed after each step's lines; a failed write stops the run
-   ("Fix ice/breaks: cannot write FILE: <reason>"). */
+   ("Fix ice/breaks: cannot write FILE: <reason>"). A step in which no bond broke anywhere (the
+   bonds' global count of breaks, the same on every rank, unchanged) costs no message. */
 
 #include "fix_ice_breaks.h"
 
@@ -15,6 +16,7 @@
 #include "bond_ice.h"
 #include "comm.h"
 #include "error.h"
+#include "fix_ice_bond_history.h"
 #include "force.h"
 #include "ice_gather.h"
 #include "io_check.h"   // the engine's checked writes (patches/0005)
@@ -32,7 +34,7 @@ bool earlier(const IceBreakEvent &a, const IceBreakEvent &b)
 }  // namespace
 
 FixIceBreaks::FixIceBreaks(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), fp(NULL), bond(NULL), cursor(0)
+  Fix(lmp, narg, arg), fp(NULL), bond(NULL), cursor(0), counted(0)
 {
   if (narg != 5 || strcmp(arg[3], "file") != 0)
     error->all(FLERR, "Illegal fix ice/breaks command: expected 'fix ID group ice/breaks file NAME'");
@@ -66,15 +68,16 @@ void FixIceBreaks::init()
   if (!bond) error->all(FLERR, "Fix ice/breaks requires bond_style ice");
   bond->request_event_log();
   cursor = bond->event_log().size();
+  counted = bond->history()->broken;
 }
 
 void FixIceBreaks::end_of_step()
 {
+  // every break of a step is in its rank's log and in the global count by the step's end
+  const bigint broken = bond->history()->broken;
+  if (broken == counted) return;
+  counted = broken;
   const std::vector<IceBreakEvent> &log = bond->event_log();
-  const int n = log.size() - cursor;
-  int any = 0;
-  MPI_Allreduce(&n, &any, 1, MPI_INT, MPI_MAX, world);
-  if (!any) return;
   std::vector<IceBreakEvent> all;
   ice_gather_to_root(world, log, cursor, all);
   cursor = log.size();

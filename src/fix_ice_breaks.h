@@ -13,6 +13,7 @@ FixStyle(ice/breaks,FixIceBreaks)
 #include <cstdio>
 #include <string>
 #include "fix.h"
+#include "lmptype.h"
 
 namespace LAMMPS_NS {
 
@@ -29,6 +30,7 @@ class FixIceBreaks : public Fix {
   std::string name;   // the file's
   class BondIce *bond;
   size_t cursor;   // events of this rank's log already written
+  bigint counted;  // the bonds' global count of breaks when they were written
 };
 
 }
