@@ -119,6 +119,35 @@ def make_packing(path, width, height, dmin, dmax, seed, quiet=False, layers=1):
     return path
 
 
+def tiled(floe, times, folder):
+    """The packing `floe` (a data file of scripts/make-packing, periodic in x) repeated `times`
+    times along x (atom IDs and x shifted by the packing's count and period per copy), written
+    to folder (again when the packing is newer): a periodic floe `times` as long, which carries
+    the packing's wave with wave.in's -var waves `times`."""
+    if times == 1:
+        return floe
+    path = os.path.join(folder, "%s_x%d.data" % (os.path.basename(floe)[:-5], times))
+    if os.path.isfile(path) and os.path.getmtime(path) >= os.path.getmtime(floe):
+        return path
+    parts = open(floe).read().split("\nAtoms\n\n")
+    rows = [l.split() for l in parts[-1].strip().splitlines()]
+    n = len(rows)
+    head = parts[0]
+    box = re.search(r"^(\S+) (\S+) xlo xhi$", head, re.M)
+    if len(parts) != 2 or not box or not re.search(r"^%d atoms$" % n, head, re.M) or any(len(w) != 8 for w in rows):
+        raise ic.BadFile("%s: not a packing of scripts/make-packing (a header with its atoms and x bounds, then "
+                         "as many Atoms rows of 8 columns)" % floe)
+    lo, hi = float(box.group(1)), float(box.group(2))
+    title, rest = head.split("\n", 1)
+    rest = re.sub(r"^%d atoms$" % n, "%d atoms" % (n * times), rest, flags=re.M)
+    rest = rest.replace(box.group(0), "%r %r xlo xhi" % (lo, lo + times * (hi - lo)))
+    lines = ["%d %s %r %s" % (int(w[0]) + m * n, w[1], float(w[2]) + m * (hi - lo), " ".join(w[3:]))
+             for m in range(times) for w in rows]
+    ic.write_text(path, "%s, tiled %d times along x\n%s\nAtoms\n\n%s\n"
+                  % (title, times, rest, "\n".join(lines)))
+    return path
+
+
 def layered(size, layers):
     """The name of a size with its layers: 'fine', or 'fine_l8' for a 3D slab 8 diameters wide."""
     return size if layers == 1 else "%s_l%d" % (size, layers)
@@ -520,7 +549,7 @@ def _summarize(run, case, c, size, np_, tau_end, transmission, wall, dt):
     a = a[a[:, 0] >= 0.0]                       # the travelling wave (tau >= 0)
     amax = max(float(a[:, 1].max()) if len(a) else 0.0, alpha)   # alpha.txt holds every 100th step
     plateau = float(a[np.argmax(a[:, 1] >= 0.95 * amax), 0]) if amax > 0 and len(a) else None   # no damage
-    L, k2 = (float(v) for v in re.findall(r"^wave: floe length L = (\S+) m, k2 = 2 pi/L = (\S+) 1/m", log, re.M)[-1])
+    L, k2 = (float(v) for v in re.findall(r"^wave: floe length L = (\S+) m, k2 = 2 pi(?: waves)?/L = (\S+) 1/m", log, re.M)[-1])
     try:
         last = frames(run)[-1:]
     except ic.BadFile as e:

@@ -5,7 +5,9 @@ particle's vertical displacement from the packing equals the imposed A2 cos(k2 x
 within 1 % of A2 (after the preparation to A2 cos(k2 x)), and no bond breaks; the run on
 2 ranks gives the same displacements, and so does the deck with fix wave/ice placed after the
 integrator. The same holds for a 3D slab three diameters wide (-var dim 3, periodic in z), where
-no particle leaves the slab."""
+no particle leaves the slab, and for the floe tiled twice along x with two wavelengths over it
+(-var waves 2: the same wave, each copy moving as the one floe does); -var waves 1.5 stops with
+a message."""
 import math
 import os
 import sys
@@ -26,10 +28,10 @@ atoms = np.array(lmp.data_atoms(spec))
 y0 = dict(zip(atoms[:, 0].astype(int), atoms[:, 3]))
 
 
-def frames(np_, deck="input/wave/wave.in", name="", specimen=spec, dim=2):
+def frames(np_, deck="input/wave/wave.in", name="", specimen=spec, dim=2, waves=1):
     out = os.path.join(OUT, "np%d%s" % (np_, name))
     _, text = lmp.run(deck, {"specimen": specimen, "omega": OMEGA, "A2": A2, "dim": dim,
-                             "ramp": 0.05, "tau_end": 1.0, "out": out}, np=np_)
+                             "ramp": 0.05, "tau_end": 1.0, "out": out, "waves": waves}, np=np_)
     res = []
     for f in wavecases.frames(out):
         r = vtk.vtkXMLPolyDataReader()
@@ -76,3 +78,28 @@ f4, rows4 = frames(1, name="_3d", specimen=slab, dim=3)
 follows_the_wave(f4, rows4, dict(zip(atoms3[:, 0].astype(int), atoms3[:, 3])),
                  2 * math.pi / wavecases.data_spheres(slab)[0], "3D slab")
 lmp.check(all(len(ids) == len(atoms3) for _, ids, _ in f4), "3D slab: all %d spheres in every frame" % len(atoms3))
+
+# two wavelengths: the floe tiled twice along x (wavecases.tiled: copy 2's IDs + n, x + L) with
+# -var waves 2 has the one floe's k2, and each copy moves as the one floe does (to round-off)
+n, L = len(atoms), wavecases.data_spheres(spec)[0]
+f5, rows5 = frames(1, name="_x2", specimen=wavecases.tiled(spec, 2, OUT), waves=2)
+y0x2 = {**y0, **{i + n: y for i, y in y0.items()}}
+follows_the_wave(f5, rows5, y0x2, K2, "two wavelengths (the floe tiled twice, -var waves 2)")
+lmp.check(len(f5) == len(f1) and all(len(ids5) == 2 * len(ids1) for (_, ids1, _), (_, ids5, _) in zip(f1, f5)),
+          "two wavelengths: both copies' spheres in every frame")
+worst = 0.0
+for (_, ids1, p1), (_, ids5, p5) in zip(f1, f5):
+    one = p1[np.argsort(ids1)]
+    both = p5[np.argsort(ids5)]
+    second = both[n:] - np.array([L, 0.0, 0.0])
+    wrap = lambda d: d - L * np.round(d / L)   # x across the period
+    for copy in (both[:n], second):
+        d = copy - one
+        d[:, 0] = wrap(d[:, 0])
+        worst = max(worst, np.abs(d).max())
+lmp.check(worst < 1e-9, "two wavelengths: each copy's spheres where the one floe's are "
+          "(largest difference %.1e m)" % worst)
+rc, text = lmp.run("input/wave/wave.in", {"specimen": spec, "waves": 1.5, "out": os.path.join(OUT, "waves_bad")},
+                   check=False)
+lmp.check("wave.in -var waves 1.5: the wavelengths over the periodic floe must be a whole number >= 1" in text
+          and "Loop time" not in text, "-var waves 1.5 stops before any run, naming the variable and what is allowed")
