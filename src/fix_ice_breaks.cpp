@@ -1,7 +1,8 @@
 /* LIGGGHTS-ICE: fix ice/breaks (see fix_ice_breaks.h).
 
    fix ID group ice/breaks file NAME
-   appends one line per broken bond, in the step it breaks, sorted by step and atom IDs:
+   appends one line per broken bond, in the step it breaks (or in the setup of the run or
+   minimization where it broke), sorted by step and atom IDs:
    step time id1 id2 x y z nx ny nz mode sigma tau   (mode 1 tensile, 2 shear).
    The file is flushed after each step's lines; a failed write stops the run
    ("Fix ice/breaks: cannot write FILE: <reason>"). A step in which no bond broke anywhere (the
@@ -59,7 +60,7 @@ FixIceBreaks::~FixIceBreaks()
 
 int FixIceBreaks::setmask()
 {
-  return END_OF_STEP;
+  return END_OF_STEP | MIN_POST_FORCE;
 }
 
 void FixIceBreaks::init()
@@ -71,7 +72,28 @@ void FixIceBreaks::init()
   counted = bond->history()->broken;
 }
 
+// the breaks of a run's (or a minimization's) setup, e.g. of a 'run 0', which has no steps
+void FixIceBreaks::setup(int)
+{
+  write_new();
+}
+
+void FixIceBreaks::min_setup(int)
+{
+  write_new();
+}
+
+void FixIceBreaks::min_post_force(int)
+{
+  write_new();
+}
+
 void FixIceBreaks::end_of_step()
+{
+  write_new();
+}
+
+void FixIceBreaks::write_new()
 {
   // every break of a step is in its rank's log and in the global count by the step's end
   const bigint broken = bond->history()->broken;

@@ -23,12 +23,16 @@ class FixIceBreaks : public Fix {
   ~FixIceBreaks();
   int setmask();
   void init();
+  void setup(int);
+  void min_setup(int);
+  void min_post_force(int);
   void end_of_step();
 
  private:
   FILE *fp;
   std::string name;   // the file's
   class BondIce *bond;
+  void write_new();   // the lines of the breaks since the last, if any rank has one
   size_t cursor;   // events of this rank's log already written
   bigint counted;  // the bonds' global count of breaks when they were written
 };

@@ -82,3 +82,29 @@ lmp.check([(r["frag[1]"], r["frag[2]"]) for r in rows1] == [(r["frag[1]"], r["fr
           "fragment count and largest fragment agree step by step on 1 and 2 ranks")
 lmp.check(ev1.shape == ev2.shape and np.array_equal(events_key(ev1), events_key(ev2)),
           "the same bonds break in the same steps and modes on 1 and 2 ranks")
+
+# a break in a run's setup is written too: two bonded spheres pulled apart between two runs,
+# far beyond the bond's strength, break in the setup of a 'run 0' (no steps, no end of step)
+pair = os.path.join(OUT, "setup_break")
+os.makedirs(pair, exist_ok=True)
+deck = os.path.join(pair, "pair.in")
+open(deck, "w").write(lmp.EMPTY_SCENE + """create_atoms 1 single -0.05 0 0
+create_atoms 1 single 0.05 0 0
+set atom * diameter 0.1 density 922.5
+include input/common/contact.in
+bond_style ice
+bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}
+create_ice_bonds all 1 0.01
+compute nb all ice/bonds
+fix nve all nve/sphere
+fix breaks all ice/breaks file %s/breaks.txt
+timestep ${dt}
+thermo_style custom step c_nb[1] c_nb[2]
+run 1
+set atom 2 x 0.06
+run 0
+""" % pair)
+_, text = lmp.run(deck)
+setup = np.loadtxt(os.path.join(pair, "breaks.txt"), ndmin=2)
+lmp.check(lmp.thermo(text)[-1]["nb[2]"] == 1 and setup.shape[0] == 1 and setup[0, 0] == 1 and setup[0, 10] == 1,
+          "a bond that breaks in the setup of a 'run 0' is written once, at its step, as a tensile break")
