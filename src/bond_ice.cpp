@@ -34,7 +34,7 @@ static const int PLANE_FROM_SPACE[NHISTORY_PLANE] = {0, 1, 2, 6, 8};   // plane 
 static const int SPACE_FROM_PLANE[NHISTORY] = {0, 1, 2, -1, -1, -1, 3, -1, 4};   // -1: zero
 
 // The force loop: each step the atoms' kinematics are copied into records of a few doubles
-// (pack_records: one cache line in the plane), then the bonds run in batches of W, one block of
+// (IceRecords::Records: one cache line in the plane), then the bonds run in batches of W, one block of
 // the history's rows each, in three passes: the lanes' atoms and coefficients (gather), the
 // lanes stepped LANES at a time with their atoms' records transposed into Packs (IceBond::step
 // or step_plane on IceSimd::Pack: SIMD) on the block's history in place, the forces scattered.
@@ -43,10 +43,7 @@ static const int SPACE_FROM_PLANE[NHISTORY] = {0, 1, 2, -1, -1, -1, 3, -1, 4};  
 namespace LAMMPS_NS {
 namespace IceBond {
 enum { W = FixIceBondHistory::BLOCK };   // a multiple of LANES
-// an atom's record: position, velocity, spin, radius (plane: the components step_plane uses)
-template <bool Plane> struct Record;
-template <> struct Record<true> { enum { SIZE = 8, X = 0, V = 2, SPIN = 4, R = 5 }; };
-template <> struct Record<false> { enum { SIZE = 12, X = 0, V = 3, SPIN = 6, R = 9 }; };
+using IceRecords::Record;   // an atom's record (ice_atom_records.h)
 enum { FI = 0, TI = 3, TJ = 6, AXIS = 9, LENGTH = 12, FN = 13, SIGMA = 14, TAU = 15, MODE = 16,
        NRES = 17 };   // result rows
 struct Batch {
@@ -61,7 +58,6 @@ namespace {
 using IceSimd::Pack;
 using IceSimd::LANES;
 static_assert(W % LANES == 0, "a history block holds whole packs of bonds");
-static_assert(Record<true>::SIZE % LANES == 0 && Record<false>::SIZE % LANES == 0, "records of whole packs");
 
 inline Pack load(const double *p)
 {
@@ -80,15 +76,6 @@ inline Vec3<Pack> load_vec(const double (*rows)[W], int row, int g)
 inline void store_vec(const Vec3<Pack> &v, double (*rows)[W], int row, int g)
 {
   for (int k = 0; k < 3; k++) store(v[k], rows[row + k] + g);
-}
-
-// The records of LANES atoms as Packs, component by component: out[c].v[l] = record(atoms[2 l])[c].
-template <int Size> inline void load_records(const double *records, const int *atoms, Pack out[Size])
-{
-  static_assert(LANES == 4, "IceSimd::transpose takes four rows");
-  const double *r0 = records + (size_t) Size * atoms[0], *r1 = records + (size_t) Size * atoms[2];
-  const double *r2 = records + (size_t) Size * atoms[4], *r3 = records + (size_t) Size * atoms[6];
-  for (int c = 0; c < Size; c += LANES) IceSimd::transpose(r0 + c, r1 + c, r2 + c, r3 + c, out + c);
 }
 
 // The lanes up to the next multiple of LANES repeat lane 0's atoms and coefficients.
@@ -231,8 +218,8 @@ ICE_SIMD_TARGETS void step_batch(Batch &B, const double *records, double (*hist)
   pad_lanes(B, nlanes);
   for (int g = 0; g < nlanes; g += LANES) {
     Pack ri[R::SIZE], rj[R::SIZE];
-    load_records<R::SIZE>(records, B.pairs + 2 * g, ri);
-    load_records<R::SIZE>(records, B.pairs + 2 * g + 1, rj);
+    IceRecords::load<R::SIZE>(records, B.pairs + 2 * g, 2, ri);
+    IceRecords::load<R::SIZE>(records, B.pairs + 2 * g + 1, 2, rj);
     typename K::Kinematics p;
     typename K::History h;
     typename K::Result r;
@@ -249,7 +236,7 @@ inline Vec atom_vec(double **array, int i) { return Vec(array[i][0], array[i][1]
 BondIce::BondIce(LAMMPS *lmp) :
   Bond(lmp), pairing_(SEED), quasi2d_(false), plane_groupbits_(0), contact_ledger_(NULL), breakable_(true),
   seed_(12345), hist_(NULL),
-  log_events_(false), batch_(new Batch()), records_at_(NULL)
+  log_events_(false), batch_(new Batch())
 {
   scale_fix_[0] = scale_fix_[1] = NULL;
   writedata = 0;   // coefficients come from the deck: a data file with 'Bond Coeffs' would need
@@ -480,29 +467,6 @@ void BondIce::compute(int eflag, int vflag)
   if (breakable_) remove_broken();
 }
 
-// Each atom's record (IceBond::Record), for this step's batches.
-template <bool Plane>
-void BondIce::pack_records()
-{
-  typedef Record<Plane> R;
-  double **x = atom->x, **v = atom->v, **omega = atom->omega, *radius = atom->radius;
-  const int n = atom->nlocal + atom->nghost;
-  records_.resize((size_t) n * R::SIZE + 8);
-  double *r = records_.data();
-  r += (8 - ((uintptr_t) r / sizeof(double)) % 8) % 8;   // 64-byte aligned: one cache line in the plane
-  records_at_ = r;
-  for (int i = 0; i < n; i++, r += R::SIZE) {
-    for (int k = 0; k < (Plane ? 2 : 3); k++) {
-      r[R::X + k] = x[i][k];
-      r[R::V + k] = v[i][k];
-    }
-    if (Plane) r[R::SPIN] = omega[i][2];
-    else for (int k = 0; k < 3; k++) r[R::SPIN + k] = omega[i][k];
-    r[R::R] = radius[i];
-    for (int q = R::R + 1; q < R::SIZE; q++) r[q] = 0.0;
-  }
-}
-
 // Bonds first, ..., first + nlanes - 1 of the neighbor list into lanes 0, ...: i = the atom
 // with the lower ID, j the other (so results do not depend on which atom stores the bond), and
 // with more than one bond type the bonds' coefficients.
@@ -584,12 +548,13 @@ void BondIce::compute_bonds()
   Batch &B = *batch_;
   double *rows = hist_->rows();
   hist_->rows_changed();
-  if (nbondlist > 0) pack_records<Plane>();
+  const double *records = nbondlist > 0 ? records_.pack<Plane>(atom->x, atom->v, atom->omega, atom->radius,
+                                                               atom->nlocal + atom->nghost) : NULL;
   for (int first = 0; first < nbondlist; first += W) {
     const int nlanes = std::min(int(W), nbondlist - first);
     double (*hist)[W] = reinterpret_cast<double (*)[W]>(rows + (size_t) first * (Plane ? NHISTORY_PLANE : NHISTORY));
     gather(first, nlanes);
-    step_batch<Plane, Breakable>(B, records_at_, hist, nlanes, uniform, pairing_, dt);
+    step_batch<Plane, Breakable>(B, records, hist, nlanes, uniform, pairing_, dt);
     for (int l = 0; l < nlanes; l++) {
       const int n = first + l, a = B.pairs[2 * l], b = B.pairs[2 * l + 1];
       const int mode = int(B.res[MODE][l]);
@@ -826,5 +791,5 @@ double BondIce::single(int, double, int, int, double &)
 
 double BondIce::memory_usage()
 {
-  return Bond::memory_usage() + sizeof(Batch) + records_.capacity() * sizeof(double);
+  return Bond::memory_usage() + sizeof(Batch) + records_.memory();
 }

@@ -14,6 +14,7 @@ BondStyle(ice,BondIce)
 #include <string>
 #include <vector>
 #include "bond.h"
+#include "ice_atom_records.h"
 #include "ice_bond_kernel.h"
 
 namespace LAMMPS_NS {
@@ -94,9 +95,7 @@ class BondIce : public Bond {
 
   void allocate();
   IceBond::Batch *batch_;         // the force loop's working rows (bond_ice.cpp)
-  std::vector<double> records_;   // the atoms' kinematics this step (bond_ice.cpp)
-  double *records_at_;            // its first record, 64-byte aligned
-  template <bool Plane> void pack_records();
+  IceRecords::Records records_;   // the atoms' kinematics this step
   void gather(int first, int nlanes);
   void setup_bonds();
   void log_event(int lane);
