@@ -20,6 +20,7 @@
 #include "memory.h"
 #include "modify.h"
 #include "neighbor.h"
+#include "pair_gran_ice.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
@@ -467,6 +468,17 @@ void BondIce::compute(int eflag, int vflag)
   if (breakable_) remove_broken();
 }
 
+// The atoms' records of this force evaluation: the contact loop's (pair_style gran/ice plane yes
+// packs the same ones just before), or packed here.
+template <bool Plane>
+const double *BondIce::atom_records()
+{
+  const int n = atom->nlocal + atom->nghost;
+  PairGranIce *pair = Plane && force->pair ? dynamic_cast<PairGranIce *>(force->pair) : NULL;
+  const double *shared = pair ? pair->take_plane_records(n) : NULL;
+  return shared ? shared : records_.pack<Plane>(atom->x, atom->v, atom->omega, atom->radius, n);
+}
+
 // Bonds first, ..., first + nlanes - 1 of the neighbor list into lanes 0, ...: i = the atom
 // with the lower ID, j the other (so results do not depend on which atom stores the bond), and
 // with more than one bond type the bonds' coefficients.
@@ -548,8 +560,7 @@ void BondIce::compute_bonds()
   Batch &B = *batch_;
   double *rows = hist_->rows();
   hist_->rows_changed();
-  const double *records = nbondlist > 0 ? records_.pack<Plane>(atom->x, atom->v, atom->omega, atom->radius,
-                                                               atom->nlocal + atom->nghost) : NULL;
+  const double *records = nbondlist > 0 ? atom_records<Plane>() : NULL;
   for (int first = 0; first < nbondlist; first += W) {
     const int nlanes = std::min(int(W), nbondlist - first);
     double (*hist)[W] = reinterpret_cast<double (*)[W]>(rows + (size_t) first * (Plane ? NHISTORY_PLANE : NHISTORY));

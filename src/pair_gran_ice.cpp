@@ -24,6 +24,7 @@
 #include "error.h"
 #include "fix_property_global.h"
 #include "force.h"
+#include "ice_atom_records.h"
 #include "ice_contact_kernel.h"
 #include "modify.h"
 #include "neigh_list.h"
@@ -40,37 +41,63 @@ namespace {
 using IceSimd::LANES;
 using IceSimd::Pack;
 
-// Up to BATCH touching pairs of a layer, by component (the kernel's inputs and outputs). The
-// batch is several Packs long, so that its lanes, stored one by one, are in the cache by the time
-// the kernel loads them as vectors (a load right after the stores would wait for them).
+// Up to BATCH touching pairs of a layer: their atoms (pairs[2 l] = i, pairs[2 l + 1] = j),
+// springs and, with more than one atom type, coefficients; the kernel reads the atoms from the
+// step's records (ice_atom_records.h) and leaves its results by component. The batch is several
+// Packs long, so that the lanes' scalar stores are in the cache by the time they are loaded.
 enum { BATCH = 8 * LANES };
 struct PlaneLanes {
-  alignas(32) double dx[BATCH], dy[BATCH], rsq[BATCH], radi[BATCH], radj[BATCH];
-  alignas(32) double vix[BATCH], viy[BATCH], vjx[BATCH], vjy[BATCH], wiz[BATCH], wjz[BATCH];
-  alignas(32) double kn[BATCH], kt[BATCH], mu[BATCH], shear0[BATCH], shear1[BATCH];
-  alignas(32) double fx[BATCH], fy[BATCH], tiz[BATCH], tjz[BATCH];
+  int pairs[2 * BATCH];
+  double *shear[BATCH];
+  double spare[2];   // the spare lanes' spring: a copy of lane 0's, which they step and leave
+  alignas(32) double kn[BATCH], kt[BATCH], mu[BATCH];          // per lane: more than one type
+  alignas(32) double fx[BATCH], fy[BATCH], tiz[BATCH], tjz[BATCH], dx[BATCH], dy[BATCH];
 };
 
 inline Pack load(const double *a) { return Pack(*reinterpret_cast<const IceSimd::Doubles *>(a)); }
 inline void store(const Pack &p, double *a) { *reinterpret_cast<IceSimd::Doubles *>(a) = p.v; }
 
 // touch_plane on the batch's first n pairs (n a multiple of LANES), LANES at once (a lane's
-// numbers are the scalar kernel's, bit for bit)
-ICE_SIMD_TARGETS void touch_plane_lanes(PlaneLanes &b, int n, double dt, bool update)
+// numbers are the scalar kernel's, bit for bit: del_z = 0 and the same products and sums);
+// uniform: the one law of every lane (one atom type), else the lanes' own
+ICE_SIMD_TARGETS void touch_plane_lanes(PlaneLanes &b, const double *records, const IceContact::Law *uniform, int n,
+                                        double dt, bool update)
 {
+  typedef IceRecords::Record<true> R;
   for (int g = 0; g < n; g += LANES) {
-    const IceContact::LawT<Pack> law = {load(b.kn + g), load(b.kt + g), load(b.mu + g)};
-    const IceContact::PlanePairT<Pack> p = {load(b.dx + g), load(b.dy + g), load(b.rsq + g), load(b.radi + g),
-                                            load(b.radj + g), load(b.vix + g), load(b.viy + g), load(b.vjx + g),
-                                            load(b.vjy + g), load(b.wiz + g), load(b.wjz + g)};
-    Pack shear[2] = {load(b.shear0 + g), load(b.shear1 + g)}, fi[2], tiz, tjz;
+    Pack ri[R::SIZE], rj[R::SIZE];
+    IceRecords::load<R::SIZE>(records, b.pairs + 2 * g, 2, ri);
+    IceRecords::load<R::SIZE>(records, b.pairs + 2 * g + 1, 2, rj);
+    const IceContact::LawT<Pack> law = uniform ? IceContact::LawT<Pack>{Pack(uniform->kn), Pack(uniform->kt), Pack(uniform->mu)}
+                                               : IceContact::LawT<Pack>{load(b.kn + g), load(b.kt + g), load(b.mu + g)};
+    IceContact::PlanePairT<Pack> p;
+    p.dx = ri[R::X] - rj[R::X];
+    p.dy = ri[R::X + 1] - rj[R::X + 1];
+    p.rsq = p.dx * p.dx + p.dy * p.dy;   // the scalar loop's + del_z^2 = + 0 changes no bit
+    p.radi = ri[R::R];
+    p.radj = rj[R::R];
+    p.vix = ri[R::V];
+    p.viy = ri[R::V + 1];
+    p.vjx = rj[R::V];
+    p.vjy = rj[R::V + 1];
+    p.wiz = ri[R::SPIN];
+    p.wjz = rj[R::SPIN];
+    double *const *spring = b.shear + g;
+    static_assert(LANES == 4, "a spring per lane");
+    Pack shear[2] = {Pack(IceSimd::Doubles{spring[0][0], spring[1][0], spring[2][0], spring[3][0]}),
+                     Pack(IceSimd::Doubles{spring[0][1], spring[1][1], spring[2][1], spring[3][1]})};
+    Pack fi[2], tiz, tjz;
     IceContact::touch_plane(law, p, dt, update, shear, fi, tiz, tjz);
-    store(shear[0], b.shear0 + g);
-    store(shear[1], b.shear1 + g);
+    for (int l = 0; l < LANES; l++) {
+      spring[l][0] = shear[0].v[l];
+      spring[l][1] = shear[1].v[l];
+    }
     store(fi[0], b.fx + g);
     store(fi[1], b.fy + g);
     store(tiz, b.tiz + g);
     store(tjz, b.tjz + g);
+    store(p.dx, b.dx + g);
+    store(p.dy, b.dy + g);
   }
 }
 
@@ -78,64 +105,58 @@ ICE_SIMD_TARGETS void touch_plane_lanes(PlaneLanes &b, int n, double dt, bool up
 class PlaneBatch {
  public:
   bool full() const { return n_ == BATCH; }
-  void add(int i, int j, const IceContact::Pair &p, double radj, const double *vj, double wjz, double kn, double kt,
-           double mu, double *shear)
+  void add(int i, int j, double *shear) { add(i, j, shear, 0.0, 0.0, 0.0); }
+  void add(int i, int j, double *shear, double kn, double kt, double mu)
   {
     PlaneLanes &b = lanes_;
-    i_[n_] = i;
-    j_[n_] = j;
-    shear_[n_] = shear;
-    b.dx[n_] = p.del[0];
-    b.dy[n_] = p.del[1];
-    b.rsq[n_] = p.rsq;
-    b.radi[n_] = p.radi;
-    b.radj[n_] = radj;
-    b.vix[n_] = p.vi[0];
-    b.viy[n_] = p.vi[1];
-    b.vjx[n_] = vj[0];
-    b.vjy[n_] = vj[1];
-    b.wiz[n_] = p.wi[2];
-    b.wjz[n_] = wjz;
+    b.pairs[2 * n_] = i;
+    b.pairs[2 * n_ + 1] = j;
+    b.shear[n_] = shear;
     b.kn[n_] = kn;
     b.kt[n_] = kt;
     b.mu[n_] = mu;
-    b.shear0[n_] = shear[0];
-    b.shear1[n_] = shear[1];
     n_++;
   }
-  // steps the pairs gathered, stores their springs and hands each, in order, to
+  // steps the pairs gathered (their springs in place) and hands each, in order, to
   // apply(i, j, fi, tiz, tjz, del, shear)
-  template <class Apply> void step(double dt, bool update, Apply &apply)
+  template <class Apply>
+  void step(const double *records, const IceContact::Law *uniform, double dt, bool update, Apply &apply)
   {
     if (n_ == 0) return;
     PlaneLanes &b = lanes_;
     const int lanes = (n_ + LANES - 1) / LANES * LANES;
-    for (int l = n_; l < lanes; l++) copy_lane(0, l);   // spare lanes: a pair's numbers, not used
-    touch_plane_lanes(b, lanes, dt, update);
+    b.spare[0] = b.shear[0][0];
+    b.spare[1] = b.shear[0][1];
+    for (int l = n_; l < lanes; l++) {   // spare lanes: lane 0's pair on a copy of its spring (not used)
+      b.pairs[2 * l] = b.pairs[0];
+      b.pairs[2 * l + 1] = b.pairs[1];
+      b.shear[l] = b.spare;
+      b.kn[l] = b.kn[0];
+      b.kt[l] = b.kt[0];
+      b.mu[l] = b.mu[0];
+    }
+    touch_plane_lanes(b, records, uniform, lanes, dt, update);
     for (int l = 0; l < n_; l++) {
-      shear_[l][0] = b.shear0[l];
-      shear_[l][1] = b.shear1[l];
       const double fi[2] = {b.fx[l], b.fy[l]}, del[2] = {b.dx[l], b.dy[l]};
-      apply(i_[l], j_[l], fi, b.tiz[l], b.tjz[l], del, shear_[l]);
+      apply(b.pairs[2 * l], b.pairs[2 * l + 1], fi, b.tiz[l], b.tjz[l], del, b.shear[l]);
     }
     n_ = 0;
   }
 
  private:
   PlaneLanes lanes_;
-  int n_ = 0, i_[BATCH], j_[BATCH];
-  double *shear_[BATCH];
-  void copy_lane(int from, int to)
-  {
-    PlaneLanes &b = lanes_;
-    for (double *a : {b.dx, b.dy, b.rsq, b.radi, b.radj, b.vix, b.viy, b.vjx, b.vjy, b.wiz, b.wjz, b.kn, b.kt, b.mu,
-                      b.shear0, b.shear1})
-      a[to] = a[from];
-  }
+  int n_ = 0;
 };
 }  // namespace
 
-PairGranIce::PairGranIce(LAMMPS *lmp) : PairGran(lmp), plane_(false) {}
+PairGranIce::PairGranIce(LAMMPS *lmp) : PairGran(lmp), plane_(false), records_fresh_(-1) {}
+
+const double *PairGranIce::take_plane_records(int n)
+{
+  const bool fresh = records_fresh_ == n;
+  records_fresh_ = -1;
+  return fresh ? records_.at() : NULL;
+}
 
 void PairGranIce::register_history()
 {
@@ -246,42 +267,125 @@ void PairGranIce::compute_force(int eflag, int vflag, int addflag)
   if (plane_ && update->setupflag) check_plane();
   const bool tally = evflag || (cpl() && addflag);
   if (plane_) {
-    if (tally) loop<true, true>(addflag);
-    else loop<false, true>(addflag);
+    if (tally) plane_loop<true>(addflag);
+    else plane_loop<false>(addflag);
   } else {
-    if (tally) loop<true, false>(addflag);
-    else loop<false, false>(addflag);
+    if (tally) space_loop<true>(addflag);
+    else space_loop<false>(addflag);
   }
   if (cpl() && addflag) cpl_pair_finalize();
 }
 
-// The force loop; Tally: the virial and compute pair/gran/local, which the plain steps skip;
-// Plane: touch_plane, the force's z and the torques' x and y left out (0), on batches of LANES
-// touching pairs at once (PlaneBatch).
-template <bool Tally, bool Plane>
-void PairGranIce::loop(int addflag)
+// What a force loop reads of the pair style and the engine once
+PairGranIce::Settings PairGranIce::settings_now()
+{
+  Settings on;
+  on.newton = force->newton_pair;
+  on.compute = computeflag();
+  on.update = on.compute && shearupdate();
+  on.dt = update->dt;
+  on.close2 = neighbor->contactDistanceFactor * neighbor->contactDistanceFactor;
+  on.dnum = dnum();
+  on.flags = listgranhistory->firstneigh;
+  on.hist = listgranhistory->firstdouble;
+  return on;
+}
+
+// Whether a listed pair touches (rsq < (r_i + r_j)^2, its flags set for the contact models);
+// a pair close but not touching (within neigh_modify contactDistanceFactor > 1: pair gran's
+// surfacesClose) gets its spring reset, as in pair gran
+static inline bool touching(double rsq, double radsum, double close2, int &flags, double *shear)
+{
+  if (rsq < radsum * radsum) {
+    flags |= CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL;
+    return true;
+  }
+  if (rsq < close2 * radsum * radsum) {
+    flags = (flags | CONTACT_NORMAL_MODEL) & ~CONTACT_TANGENTIAL_MODEL;
+    shear[0] = shear[1] = shear[2] = 0.0;
+  }
+  return false;
+}
+
+// visit(i, j, flags, spring) for each pair of the neighbor list, in the list's order: its contact
+// flags and its history (the tangential spring)
+template <class Visit> void PairGranIce::each_listed(const Settings &on, Visit visit)
+{
+  for (int ii = 0; ii < list->inum; ii++) {
+    const int i = list->ilist[ii];
+    const int *jlist = list->firstneigh[i];
+    const int jnum = list->numneigh[i];   // (locals: the visit's stores could alias the list's arrays)
+    int *flags = on.flags[i];
+    double *hist = on.hist[i];
+    for (int jj = 0; jj < jnum; jj++) visit(i, jlist[jj] & NEIGHMASK, flags[jj], hist + on.dnum * jj);
+  }
+}
+
+// The force loop in space; Tally: the virial and compute pair/gran/local, which the plain steps skip.
+template <bool Tally>
+void PairGranIce::space_loop(int addflag)
 {
   double **x = atom->x, **v = atom->v, **f = atom->f, **omega = atom->omega, **torque = atom->torque;
   const double *radius = atom->radius;
   const int *type = atom->type;
   const int nlocal = atom->nlocal, ntypes = atom->ntypes;
-  const bool newton = force->newton_pair;
-  const bool compute = computeflag(), update_history = computeflag() && shearupdate();
-  const double dt = update->dt;
-  const int dnum_all = dnum();
-  const double close2 = neighbor->contactDistanceFactor * neighbor->contactDistanceFactor;
-  int **first_flag = listgranhistory->firstneigh;
-  double **first_hist = listgranhistory->firstdouble;
+  const Settings on = settings_now();
   IceContact::Pair p;
+  each_listed(on, [&](int i, int j, int &flags, double *shear) {
+    p.del[0] = x[i][0] - x[j][0];
+    p.del[1] = x[i][1] - x[j][1];
+    p.del[2] = x[i][2] - x[j][2];
+    p.rsq = p.del[0] * p.del[0] + p.del[1] * p.del[1] + p.del[2] * p.del[2];
+    p.radi = radius[i];
+    if (!touching(p.rsq, p.radi + radius[j], on.close2, flags, shear)) return;
+    const int t = (type[i] - 1) * ntypes + type[j] - 1;
+    p.radj = radius[j];
+    p.vi = v[i];
+    p.vj = v[j];
+    p.wi = omega[i];
+    p.wj = omega[j];
+    const IceContact::Law law = {kn_[t], kt_[t], mu_[t]};
+    double fi[3], ti[3], tj[3];
+    IceContact::touch(law, p, on.dt, on.update, shear, fi, ti, tj);
+    if (on.compute) {
+      for (int k = 0; k < 3; k++) {
+        f[i][k] += fi[k];
+        torque[i][k] += ti[k];
+      }
+      if (on.newton || j < nlocal)
+        for (int k = 0; k < 3; k++) {
+          f[j][k] -= fi[k];
+          torque[j][k] += tj[k];
+        }
+    }
+    if (Tally) tally(addflag, i, j, shear, fi, ti, p.del);
+  });
+}
+
+// The force loop of a layer (plane yes): touch_plane, the force's z and the torques' x and y
+// left out (0), on batches of LANES touching pairs at once (PlaneBatch), the atoms read from the
+// step's records (their x, y and radius for the distance test too: del_z = 0 in a layer).
+template <bool Tally>
+void PairGranIce::plane_loop(int addflag)
+{
+  double **f = atom->f, **torque = atom->torque;
+  const int *type = atom->type;
+  const int nlocal = atom->nlocal, ntypes = atom->ntypes;
+  const Settings on = settings_now();
+  typedef IceRecords::Record<true> R;
+  const double *records = records_.pack<true>(atom->x, atom->v, atom->omega, atom->radius, nlocal + atom->nghost);
+  records_fresh_ = nlocal + atom->nghost;
+  const IceContact::Law one = {kn_[0], kt_[0], mu_[0]};
+  const IceContact::Law *uniform = ntypes == 1 ? &one : NULL;
   PlaneBatch batch;
   // the batch's pairs, in the order they came: forces, torques and springs, as the scalar loop
   // adds them (the same sums in the same order)
   auto apply = [&](int i, int j, const double *fi, double tiz, double tjz, const double *del, double *shear) {
-    if (compute) {
+    if (on.compute) {
       f[i][0] += fi[0];
       f[i][1] += fi[1];
       torque[i][2] += tiz;
-      if (newton || j < nlocal) {
+      if (on.newton || j < nlocal) {
         f[j][0] -= fi[0];
         f[j][1] -= fi[1];
         torque[j][2] += tjz;
@@ -292,59 +396,18 @@ void PairGranIce::loop(int addflag)
       tally(addflag, i, j, shear, fi3, ti3, del3);
     }
   };
-  for (int ii = 0; ii < list->inum; ii++) {
-    const int i = list->ilist[ii];
-    const int *jlist = list->firstneigh[i];
-    const int jnum = list->numneigh[i];
-    int *flags = first_flag[i];
-    double *hist = first_hist[i];
-    p.radi = radius[i];
-    p.vi = v[i];
-    p.wi = omega[i];
-    const int it = (type[i] - 1) * ntypes;
-    for (int jj = 0; jj < jnum; jj++) {
-      const int j = jlist[jj] & NEIGHMASK;
-      p.del[0] = x[i][0] - x[j][0];
-      p.del[1] = x[i][1] - x[j][1];
-      p.del[2] = x[i][2] - x[j][2];
-      p.rsq = p.del[0] * p.del[0] + p.del[1] * p.del[1] + p.del[2] * p.del[2];
-      const double radsum = p.radi + radius[j];
-      double *shear = hist + dnum_all * jj;
-      if (p.rsq >= radsum * radsum) {
-        if (p.rsq < close2 * radsum * radsum) {   // close, not touching: pair gran's surfacesClose
-          flags[jj] = (flags[jj] | CONTACT_NORMAL_MODEL) & ~CONTACT_TANGENTIAL_MODEL;
-          shear[0] = shear[1] = shear[2] = 0.0;
-        }
-        continue;
-      }
-      flags[jj] |= CONTACT_NORMAL_MODEL | CONTACT_TANGENTIAL_MODEL;
-      const int t = it + type[j] - 1;
-      if (Plane) {
-        batch.add(i, j, p, radius[j], v[j], omega[j][2], kn_[t], kt_[t], mu_[t], shear);
-        if (batch.full()) batch.step(dt, update_history, apply);
-        continue;
-      }
-      p.radj = radius[j];
-      p.vj = v[j];
-      p.wj = omega[j];
-      const IceContact::Law law = {kn_[t], kt_[t], mu_[t]};
-      double fi[3], ti[3], tj[3];
-      IceContact::touch(law, p, dt, update_history, shear, fi, ti, tj);
-      if (compute) {
-        for (int k = 0; k < 3; k++) {
-          f[i][k] += fi[k];
-          torque[i][k] += ti[k];
-        }
-        if (newton || j < nlocal)
-          for (int k = 0; k < 3; k++) {
-            f[j][k] -= fi[k];
-            torque[j][k] += tj[k];
-          }
-      }
-      if (Tally) tally(addflag, i, j, shear, fi, ti, p.del);
+  each_listed(on, [&](int i, int j, int &flags, double *shear) {
+    const double *ri = records + R::SIZE * (size_t) i, *rj = records + R::SIZE * (size_t) j;
+    const double dx = ri[R::X] - rj[R::X], dy = ri[R::X + 1] - rj[R::X + 1];
+    if (!touching(dx * dx + dy * dy, ri[R::R] + rj[R::R], on.close2, flags, shear)) return;
+    if (uniform) batch.add(i, j, shear);
+    else {
+      const int t = (type[i] - 1) * ntypes + type[j] - 1;
+      batch.add(i, j, shear, kn_[t], kt_[t], mu_[t]);
     }
-  }
-  if (Plane) batch.step(dt, update_history, apply);   // the last pairs
+    if (batch.full()) batch.step(records, uniform, on.dt, on.update, apply);
+  });
+  batch.step(records, uniform, on.dt, on.update, apply);   // the last pairs
 }
 
 // compute pair/gran/local's record and the virial of one pair (force fi on i, torque ti on i)

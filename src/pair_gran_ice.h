@@ -11,6 +11,7 @@ PairStyle(gran/ice,PairGranIce)
 #define LMP_PAIR_GRAN_ICE_H
 
 #include <vector>
+#include "ice_atom_records.h"
 #include "pair_gran.h"
 
 namespace LAMMPS_NS {
@@ -28,6 +29,10 @@ class PairGranIce : public PairGran {
   bool contact_match(const std::string mtype, const std::string model);
   int64_t hashcode();
   double stressStrainExponent() { return 1.0; }   // linear (Hertz would be 1.5)
+  // The plane's records of this force evaluation (packed by the contact loop, which runs before
+  // the bonds), for bond_style ice to read instead of packing its own, once: NULL if there are
+  // none for n atoms (plane no, or taken already).
+  const double *take_plane_records(int n);
 
  protected:
   void compute_force(int eflag, int vflag, int addflag);
@@ -37,7 +42,19 @@ class PairGranIce : public PairGran {
   bool plane_;                         // a layer in the x-y plane: IceContact::touch_plane
   void register_history();
   void check_plane();
-  template <bool Tally, bool Plane> void loop(int addflag);
+  IceRecords::Records records_;       // plane: the atoms' kinematics this step
+  int records_fresh_;                  // their atoms' count until bond_style ice takes them, else -1
+  struct Settings {
+    bool newton, compute, update;   // newton_pair, forces computed, springs advanced
+    double dt, close2;              // time step, contactDistanceFactor^2
+    int dnum;                       // history values per contact
+    int **flags;                    // the neighbor list's contact flags and history, per atom
+    double **hist;
+  };
+  Settings settings_now();
+  template <class Visit> void each_listed(const Settings &on, Visit visit);
+  template <bool Tally> void space_loop(int addflag);
+  template <bool Tally> void plane_loop(int addflag);
   void tally(int addflag, int i, int j, double *shear, const double fi[3], const double ti[3], const double del[3]);
 };
 

@@ -23,6 +23,19 @@ read_data input/common/empty_box.data
 """
 
 
+# two bonded spheres of the seed's ice on the seed's contact law, touching along x
+BONDED_PAIR = EMPTY_SCENE + """create_atoms 1 single -0.05 0 0
+create_atoms 1 single 0.05 0 0
+set atom * diameter 0.1 density 922.5
+include input/common/contact.in
+bond_style ice
+bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}
+create_ice_bonds all 1 0.01
+compute nb all ice/bonds
+fix nve all nve/sphere
+"""
+
+
 def mpi_start_failed(text):
     """True if Open MPI failed before the engine started (e.g. a singleton's session directory
     under load): such a run says nothing about the deck and is run again."""

@@ -7,16 +7,7 @@ import os
 import tempfile
 import lmp
 
-BASE = lmp.EMPTY_SCENE + """create_atoms 1 single -0.05 0 0
-create_atoms 1 single 0.05 0 0
-set atom * diameter 0.1 density 922.5
-include input/common/contact.in
-bond_style ice
-bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}
-create_ice_bonds all 1 0.01
-compute nb all ice/bonds
-fix nve all nve/sphere
-timestep ${dt}
+BASE = lmp.BONDED_PAIR + """timestep ${dt}
 run 1
 """
 

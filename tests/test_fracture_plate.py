@@ -88,16 +88,7 @@ lmp.check(ev1.shape == ev2.shape and np.array_equal(events_key(ev1), events_key(
 pair = os.path.join(OUT, "setup_break")
 os.makedirs(pair, exist_ok=True)
 deck = os.path.join(pair, "pair.in")
-open(deck, "w").write(lmp.EMPTY_SCENE + """create_atoms 1 single -0.05 0 0
-create_atoms 1 single 0.05 0 0
-set atom * diameter 0.1 density 922.5
-include input/common/contact.in
-bond_style ice
-bond_coeff 1 ${kn} ${ks} ${sigma_max} ${tau_max}
-create_ice_bonds all 1 0.01
-compute nb all ice/bonds
-fix nve all nve/sphere
-fix breaks all ice/breaks file %s/breaks.txt
+open(deck, "w").write(lmp.BONDED_PAIR + """fix breaks all ice/breaks file %s/breaks.txt
 timestep ${dt}
 thermo_style custom step c_nb[1] c_nb[2]
 run 1
