@@ -151,6 +151,11 @@ class PlaneBatch {
 
 PairGranIce::PairGranIce(LAMMPS *lmp) : PairGran(lmp), plane_(false), records_fresh_(-1) {}
 
+double PairGranIce::memory_usage()
+{
+  return PairGran::memory_usage() + records_.memory();
+}
+
 const double *PairGranIce::take_plane_records(int n)
 {
   const bool fresh = records_fresh_ == n;

@@ -33,6 +33,7 @@ class PairGranIce : public PairGran {
   // the bonds), for bond_style ice to read instead of packing its own, once: NULL if there are
   // none for n atoms (plane no, or taken already).
   const double *take_plane_records(int n);
+  double memory_usage();
 
  protected:
   void compute_force(int eflag, int vflag, int addflag);
