@@ -468,14 +468,15 @@ void BondIce::compute(int eflag, int vflag)
   if (breakable_) remove_broken();
 }
 
-// The atoms' records of this force evaluation: the contact loop's (pair_style gran/ice plane yes
-// packs the same ones just before), or packed here.
+// The atoms' records of this force evaluation, if needed: the contact loop's (pair_style gran/ice
+// plane yes packs the same ones just before), or packed here.
 template <bool Plane>
-const double *BondIce::atom_records()
+const double *BondIce::atom_records(bool needed)
 {
   const int n = atom->nlocal + atom->nghost;
   PairGranIce *pair = Plane && force->pair ? dynamic_cast<PairGranIce *>(force->pair) : NULL;
-  const double *shared = pair ? pair->take_plane_records(n) : NULL;
+  const double *shared = pair ? pair->take_plane_records(n) : NULL;   // taken in any case: once
+  if (!needed) return NULL;
   return shared ? shared : records_.pack<Plane>(atom->x, atom->v, atom->omega, atom->radius, n);
 }
 
@@ -560,7 +561,7 @@ void BondIce::compute_bonds()
   Batch &B = *batch_;
   double *rows = hist_->rows();
   hist_->rows_changed();
-  const double *records = nbondlist > 0 ? atom_records<Plane>() : NULL;
+  const double *records = atom_records<Plane>(nbondlist > 0);
   for (int first = 0; first < nbondlist; first += W) {
     const int nlanes = std::min(int(W), nbondlist - first);
     double (*hist)[W] = reinterpret_cast<double (*)[W]>(rows + (size_t) first * (Plane ? NHISTORY_PLANE : NHISTORY));

@@ -96,7 +96,7 @@ class BondIce : public Bond {
   void allocate();
   IceBond::Batch *batch_;         // the force loop's working rows (bond_ice.cpp)
   IceRecords::Records records_;   // the atoms' kinematics this step, when the contact loop has none
-  template <bool Plane> const double *atom_records();
+  template <bool Plane> const double *atom_records(bool needed);
   void gather(int first, int nlanes);
   void setup_bonds();
   void log_event(int lane);

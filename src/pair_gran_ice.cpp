@@ -21,6 +21,7 @@
 #include "atom.h"
 #include "contact_interface.h"
 #include "contact_model_constants.h"
+#include "domain.h"
 #include "error.h"
 #include "fix_property_global.h"
 #include "force.h"
@@ -149,7 +150,7 @@ class PlaneBatch {
 };
 }  // namespace
 
-PairGranIce::PairGranIce(LAMMPS *lmp) : PairGran(lmp), plane_(false), records_fresh_(-1) {}
+PairGranIce::PairGranIce(LAMMPS *lmp) : PairGran(lmp), plane_(false), records_fresh_(-1), records_step_(-1) {}
 
 double PairGranIce::memory_usage()
 {
@@ -158,7 +159,7 @@ double PairGranIce::memory_usage()
 
 const double *PairGranIce::take_plane_records(int n)
 {
-  const bool fresh = records_fresh_ == n;
+  const bool fresh = records_fresh_ == n && records_step_ == update->ntimestep;
   records_fresh_ = -1;
   return fresh ? records_.at() : NULL;
 }
@@ -213,9 +214,17 @@ void PairGranIce::init_style()
                "(or pair_style gran/ice plane no)");
 }
 
-// plane: at a run's setup, every atom at one z (the layer's plane)
+// plane: at a run's setup, every atom at one z (the layer's plane), and no image of it in z
+// within the neighbor cutoff (the plane form's distances leave del_z out)
 void PairGranIce::check_plane()
 {
+  if (domain->zperiodic && domain->zprd <= neighbor->cutneighmax) {
+    char str[256];
+    snprintf(str, sizeof(str), "Pair style gran/ice plane yes: the box is periodic in z and %g deep, within the "
+             "neighbor cutoff %g, so the layer's images in z would be its neighbors; make z non-periodic "
+             "(e.g. boundary p m f) or use plane no", domain->zprd, neighbor->cutneighmax);
+    error->all(FLERR, str);
+  }
   double mine[2] = {-1e300, -1e300}, all[2];   // -min z, max z
   for (int i = 0; i < atom->nlocal; i++) {
     mine[0] = std::max(mine[0], -atom->x[i][2]);
@@ -379,7 +388,11 @@ void PairGranIce::plane_loop(int addflag)
   const Settings on = settings_now();
   typedef IceRecords::Record<true> R;
   const double *records = records_.pack<true>(atom->x, atom->v, atom->omega, atom->radius, nlocal + atom->nghost);
-  records_fresh_ = nlocal + atom->nghost;
+  // for the bonds of this force evaluation only: the engine's (not compute pair/gran/local's,
+  // addflag), and not under rRESPA, whose inner levels compute the bonds without the pair
+  const bool shared = !addflag && strncmp(update->integrate_style, "respa", 5) != 0;
+  records_fresh_ = shared ? nlocal + atom->nghost : -1;
+  records_step_ = update->ntimestep;
   const IceContact::Law one = {kn_[0], kt_[0], mu_[0]};
   const IceContact::Law *uniform = ntypes == 1 ? &one : NULL;
   PlaneBatch batch;

@@ -31,7 +31,8 @@ class PairGranIce : public PairGran {
   double stressStrainExponent() { return 1.0; }   // linear (Hertz would be 1.5)
   // The plane's records of this force evaluation (packed by the contact loop, which runs before
   // the bonds), for bond_style ice to read instead of packing its own, once: NULL if there are
-  // none for n atoms (plane no, or taken already).
+  // none for n atoms of this step (plane no, taken already, or packed for compute
+  // pair/gran/local or under rRESPA).
   const double *take_plane_records(int n);
   double memory_usage();
 
@@ -45,6 +46,7 @@ class PairGranIce : public PairGran {
   void check_plane();
   IceRecords::Records records_;       // plane: the atoms' kinematics this step
   int records_fresh_;                  // their atoms' count until bond_style ice takes them, else -1
+  bigint records_step_;                // the step they were packed in
   struct Settings {
     bool newton, compute, update;   // newton_pair, forces computed, springs advanced
     double dt, close2;              // time step, contactDistanceFactor^2

@@ -129,6 +129,9 @@ CASES = [
      "Pair style gran/ice plane yes needs every atom in the x-y plane: 'fix ID all ice/2d'"),
     ("include input/common/contact.in", "variable plane index yes\ninclude input/common/contact.in\nfix p all ice/2d\n"
      "set atom 2 z 0.001", "Pair style gran/ice plane yes: the atoms are not in one x-y plane (z from 0 to 0.001)"),
+    ("include input/common/contact.in", "change_box all z final -0.05 0.05 boundary f f p\nvariable plane index yes\n"
+     "include input/common/contact.in\nfix p all ice/2d", "Pair style gran/ice plane yes: the box is periodic in z and "
+     "0.1 deep, within the neighbor cutoff"),
     ("include input/common/contact.in", "pair_style gran/ice\npair_coeff * *",
      "Pair style gran/ice needs fix property/global kn peratomtypepair 1"),
     # an error on one rank (Error::one) reaches the piped output before the abort (patches/0003)
