@@ -101,5 +101,6 @@ lmp.check(worst < 1e-9, "two wavelengths: each copy's spheres where the one floe
           "(largest difference %.1e m)" % worst)
 rc, text = lmp.run("input/wave/wave.in", {"specimen": spec, "waves": 1.5, "out": os.path.join(OUT, "waves_bad")},
                    check=False)
-lmp.check("wave.in -var waves 1.5: the wavelengths over the periodic floe must be a whole number >= 1" in text
-          and "Loop time" not in text, "-var waves 1.5 stops before any run, naming the variable and what is allowed")
+lmp.check(rc != 0 and "ERROR: wave.in -var waves 1.5: the wavelengths over the periodic floe must be a whole number >= 1"
+          in text and "Loop time" not in text,
+          "-var waves 1.5 stops before any run (exit %d), naming the variable and what is allowed" % rc)
