@@ -133,14 +133,14 @@ def tiled(floe, times, folder):
     rows = [l.split() for l in parts[-1].strip().splitlines()]
     n = len(rows)
     head = parts[0]
-    box = re.search(r"^(\S+) (\S+) xlo xhi$", head, re.M)
-    if len(parts) != 2 or not box or not re.search(r"^%d atoms$" % n, head, re.M) or any(len(w) != 8 for w in rows):
+    box = re.compile(r"^\S+ \S+ xlo xhi$", re.M)
+    if len(parts) != 2 or not box.search(head) or not re.search(r"^%d atoms$" % n, head, re.M) or any(len(w) != 8 for w in rows):
         raise ic.BadFile("%s: not a packing of scripts/make-packing (a header with its atoms and x bounds, then "
                          "as many Atoms rows of 8 columns)" % floe)
-    lo, hi = float(box.group(1)), float(box.group(2))
+    lo, hi = box_bounds(floe)[0]
     title, rest = head.split("\n", 1)
     rest = re.sub(r"^%d atoms$" % n, "%d atoms" % (n * times), rest, flags=re.M)
-    rest = rest.replace(box.group(0), "%r %r xlo xhi" % (lo, lo + times * (hi - lo)))
+    rest = box.sub("%r %r xlo xhi" % (lo, lo + times * (hi - lo)), rest)
     lines = ["%d %s %r %s" % (int(w[0]) + m * n, w[1], float(w[2]) + m * (hi - lo), " ".join(w[3:]))
              for m in range(times) for w in rows]
     ic.write_text(path, "%s, tiled %d times along x\n%s\nAtoms\n\n%s\n"

@@ -49,7 +49,6 @@ class Records {
     return at_;
   }
   const double *at() const { return at_; }
-  template <bool Plane> const double *of(int i) const { return at_ + (size_t) Record<Plane>::SIZE * i; }
   size_t memory() const { return store_.capacity() * sizeof(double); }
 
  private:

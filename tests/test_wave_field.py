@@ -92,10 +92,9 @@ for (_, ids1, p1), (_, ids5, p5) in zip(f1, f5):
     one = p1[np.argsort(ids1)]
     both = p5[np.argsort(ids5)]
     second = both[n:] - np.array([L, 0.0, 0.0])
-    wrap = lambda d: d - L * np.round(d / L)   # x across the period
     for copy in (both[:n], second):
         d = copy - one
-        d[:, 0] = wrap(d[:, 0])
+        d[:, 0] -= L * np.round(d[:, 0] / L)   # x across the period
         worst = max(worst, np.abs(d).max())
 lmp.check(worst < 1e-9, "two wavelengths: each copy's spheres where the one floe's are "
           "(largest difference %.1e m)" % worst)
