@@ -23,13 +23,14 @@
 #include "force.h"
 #include "ice_restart_section.h"
 #include "memory.h"
+#include "pair_gran_ice.h"
 #include "update.h"
 
 using namespace LAMMPS_NS;
 using namespace FixConst;
 
 FixIceContactEnergy::FixIceContactEnergy(LAMMPS *lmp, int narg, char **arg) :
-  Fix(lmp, narg, arg), bond_(NULL), work_(0.0), stored0_(NAN), prev_(NULL)
+  Fix(lmp, narg, arg), bond_(NULL), work_(0.0), stored0_(NAN), prev_(NULL), width_(6)
 {
   if (narg != 3) error->all(FLERR, "Illegal fix ice/contact/energy command: it takes no arguments");
   vector_flag = 1;
@@ -60,6 +61,19 @@ void FixIceContactEnergy::init()
   bond_ = force->bond ? dynamic_cast<BondIce *>(force->bond) : NULL;
   if (!bond_) error->all(FLERR, "Fix ice/contact/energy requires bond_style ice (which hands it the contact forces)");
   bond_->tally_contacts_with(this);
+  // A layer's contacts (pair_style gran/ice plane yes) give f_z = 0 and no torques about x and y,
+  // so only f_x, f_y and torque_z do work: 3 values a step per atom. The forces kept need not
+  // survive a change of width, since every run's setup evaluates the forces and keeps them
+  // before any work is added (tally() with setupflag).
+  PairGranIce *pair = force->pair ? dynamic_cast<PairGranIce *>(force->pair) : NULL;
+  const int width = pair && pair->plane() ? 3 : 6;
+  if (width != width_) {
+    memory->destroy(prev_);   // (the engine's destroy leaves the pointer as it was)
+    prev_ = NULL;
+    width_ = width;
+    grow_arrays(atom->nmax);
+    for (int i = 0; i < atom->nlocal; i++) set_arrays(i);
+  }
 }
 
 // The contacts' elastic energy (as compute ice/contacts), all ranks.
@@ -83,15 +97,25 @@ void FixIceContactEnergy::setup(int)
 void FixIceContactEnergy::tally()
 {
   if (atom->nlocal == 0) return;
-  // the engine's per-atom arrays are contiguous: f[i] = f[0] + 3 i (prev_: 6 i)
+  // the engine's per-atom arrays are contiguous: f[i] = f[0] + 3 i (prev_: width_ i)
   const double *f = atom->f[0], *torque = atom->torque[0], *v = atom->v[0], *omega = atom->omega[0];
   double *p = prev_[0], dw = 0.0;
-  for (int i = 0; i < atom->nlocal; i++, p += 6, f += 3, torque += 3, v += 3, omega += 3)
-    for (int k = 0; k < 3; k++) {
-      dw += (p[k] + f[k]) * v[k] + (p[3 + k] + torque[k]) * omega[k];
-      p[k] = f[k];
-      p[3 + k] = torque[k];
+  if (width_ == 3)   // a layer: the terms the general loop adds as exact zeros left out (the same sum)
+    for (int i = 0; i < atom->nlocal; i++, p += 3, f += 3, torque += 3, v += 3, omega += 3) {
+      dw += (p[0] + f[0]) * v[0];
+      dw += (p[1] + f[1]) * v[1];
+      dw += (p[2] + torque[2]) * omega[2];
+      p[0] = f[0];
+      p[1] = f[1];
+      p[2] = torque[2];
     }
+  else
+    for (int i = 0; i < atom->nlocal; i++, p += 6, f += 3, torque += 3, v += 3, omega += 3)
+      for (int k = 0; k < 3; k++) {
+        dw += (p[k] + f[k]) * v[k] + (p[3 + k] + torque[k]) * omega[k];
+        p[k] = f[k];
+        p[3 + k] = torque[k];
+      }
   if (!update->setupflag) work_ += 0.5 * update->dt * dw;
 }
 
@@ -122,32 +146,32 @@ void FixIceContactEnergy::restart(char *buf)
 
 void FixIceContactEnergy::grow_arrays(int nmax)
 {
-  memory->grow(prev_, nmax, 6, "ice/contact/energy:prev");
+  memory->grow(prev_, nmax, width_, "ice/contact/energy:prev");
 }
 
 void FixIceContactEnergy::copy_arrays(int i, int j, int)
 {
-  memcpy(prev_[j], prev_[i], 6 * sizeof(double));
+  memcpy(prev_[j], prev_[i], width_ * sizeof(double));
 }
 
 void FixIceContactEnergy::set_arrays(int i)
 {
-  for (int k = 0; k < 6; k++) prev_[i][k] = 0.0;
+  for (int k = 0; k < width_; k++) prev_[i][k] = 0.0;
 }
 
 int FixIceContactEnergy::pack_exchange(int i, double *buf)
 {
-  memcpy(buf, prev_[i], 6 * sizeof(double));
-  return 6;
+  memcpy(buf, prev_[i], width_ * sizeof(double));
+  return width_;
 }
 
 int FixIceContactEnergy::unpack_exchange(int nlocal, double *buf)
 {
-  memcpy(prev_[nlocal], buf, 6 * sizeof(double));
-  return 6;
+  memcpy(prev_[nlocal], buf, width_ * sizeof(double));
+  return width_;
 }
 
 double FixIceContactEnergy::memory_usage()
 {
-  return 6.0 * atom->nmax * sizeof(double);
+  return (double) width_ * atom->nmax * sizeof(double);
 }

@@ -41,6 +41,8 @@ class FixIceContactEnergy : public Fix {
   double work_;      // this rank's share of the work of the contact forces on the atoms [J]
   double stored0_;   // the contacts' elastic energy when the fix started [J]
   double **prev_;    // per atom: contact force and torque at the last force evaluation
+  int width_;        // prev_'s values per atom: 6 (f, torque), or 3 (f_x, f_y, torque_z) where
+                     // the contacts are a layer's (pair_style gran/ice plane yes)
   double stored_now();
 };
 

@@ -34,6 +34,7 @@ class PairGranIce : public PairGran {
   // none for n atoms of this step (plane no, taken already, or packed for compute
   // pair/gran/local or under rRESPA).
   const double *take_plane_records(int n);
+  bool plane() const { return plane_; }   // plane yes: forces in x-y and torques about z only
   double memory_usage();
 
  protected:
