@@ -2,8 +2,10 @@
 """The free floe on water (fix ice/water; input/wave/wave.in -var forcing free).
 
 still:  a flat floe at rest on still water stays at rest: every |v_y| below 1e-9 m/s over 10 s
-        (tests/decks/still_water.in; a wrong reference or a mean force would move it); a
-        reference fix store/state that refreshes (N = 10) stops the deck with a message.
+        (tests/decks/still_water.in, in the free deck's configuration: the water under the bonded
+        spheres, the packing's rattlers riding; a wrong reference, a mean force or a rider's
+        spring acting at rest would move it); a reference fix store/state that refreshes
+        (N = 10) stops the deck with a message.
 ranks:  an elastic free wave (1 mm, k2 = 0.6 1/m, no friction) on 1 rank and on 2, 3 and 4 (the
         last two oversubscribed): the wave's amplitude on cos and sin (wave.txt) and the energy of
         ice and water agree to round-off (1e-9 of the amplitude and of the energy) to tau = 0.5,
@@ -92,6 +94,8 @@ def bonded_pairs(path):
 if mode == "still":
     spec = lmp.make_packing(os.path.join(OUT, "still.data"), 2.5, 1.0, 4)
     _, text = lmp.run("tests/decks/still_water.in", {"specimen": spec, "steps": int(round(10.0 / 1.24e-5))})
+    carried, total = map(int, re.search(r"the water carries (\d+) of (\d+) spheres", text).groups())
+    lmp.check(0 < carried < total, "still water: the water carries %d of %d spheres, the rest ride" % (carried, total))
     rows = lmp.thermo(text)
     worst = max(r["vmax"] for r in rows)
     lmp.check(len(rows) > 50 and worst < 1e-9, "still water: largest |v_y| over 10 s is %.3g m/s (< 1e-9)" % worst)
@@ -99,8 +103,8 @@ if mode == "still":
     deck = os.path.join(OUT, "still_refreshing.in")
     text = open(os.path.join(lmp.ROOT, "tests", "decks", "still_water.in")).read()
     with open(deck, "w") as f:
-        f.write(text.replace("fix water all ice/water 100 ${rho_w} thickness ${D}",
-                             "fix ref all store/state 10 x y\nfix water all ice/water 100 ${rho_w} thickness ${D} "
+        f.write(text.replace("fix water floe ice/water 100 ${rho_w} thickness ${D}",
+                             "fix ref all store/state 10 x y\nfix water floe ice/water 100 ${rho_w} thickness ${D} "
                              "reference ref"))
     rc, out = lmp.run(deck, {"specimen": spec, "steps": 10}, check=False)
     lmp.check(rc != 0 and "reference 'ref' must hold the positions at rest" in out,
