@@ -4,8 +4,8 @@ gran model hooke/stiffness tangential history, the reference it must equal to th
 (tests/decks/noisy_layer.in, random velocities, friction 0.3): positions, velocities and spins
 after 20,000 steps are the same bits, with gran/ice's plane form (plane yes, the deck's) and its
 space form (plane no), and so is fix ice/contact/energy's ledger (the energy the contacts
-dissipated, from the work of their forces, to the 10 digits printed), which sums only the layer's terms (f_x, f_y,
-torque_z) under plane yes and all six elsewhere
+dissipated, from the work of their forces, to the 10 digits printed), which sums only the
+layer's terms (f_x, f_y, torque_z) under plane yes and all six elsewhere
   - on a loose packing (no bonds: contacts close, slide (energy dissipated by slip), roll and
     open) and on a bonded one, on 1 rank and on 2;
   - with a restart in the middle (10,000 steps, write_restart, read_restart, 10,000 more: the
